@@ -1,0 +1,27 @@
+# pdw::core: the gene table, configs, genomes and the ODE simulation. Everything else links it.
+add_library(pdw_core
+  core/input_error.cpp
+  core/genes.cpp
+  core/config.cpp
+  core/genome.cpp
+  sim/walker_spec.cpp
+  sim/ode_support.cpp
+  sim/step_counter.cpp
+  sim/foot_sensor.cpp
+  sim/evaluation.cpp
+  sim/simulation.cpp
+  sim/trajectory.cpp
+  util/atomic_file.cpp
+)
+add_library(pdw::core ALIAS pdw_core)
+target_include_directories(pdw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pdw_core
+  PUBLIC PkgConfig::ODE Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE yaml-cpp pdw_options)
+
+add_executable(pdw
+  cli/main.cpp
+  cli/simulate_command.cpp
+)
+target_link_libraries(pdw PRIVATE pdw::core CLI11::CLI11 pdw_options)
+set_target_properties(pdw PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,37 @@
+// pdw: evolving passive dynamic walkers and runners. A thin main: parse, dispatch, map errors to exit
+// codes (0 success, 1 failure, 2 bad usage or input).
+
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.hpp"
+#include "core/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"pdw: evolve the bodies of 3D passive dynamic walkers and runners (no motors, no control)", "pdw"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "pdw 0.1.0");
+  pdw::cli::Action action;
+  pdw::cli::AddSimulateCommand(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "pdw: %s (see pdw --help)\n", e.what());
+    return 2;
+  }
+  try {
+    return action ? action() : 2;
+  } catch (const pdw::InputError& e) {
+    std::fprintf(stderr, "pdw: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pdw: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,59 @@
+#pragma once
+// What one life on the incline produced: the paper's metrics, the fitness, why it ended, and the
+// energy budget. A fall or a divergence is an outcome recorded here, never an exception.
+
+#include <string_view>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/config.hpp"
+
+namespace pdw {
+
+enum class DeathReason {
+  kTimeout,         ///< alive when the evolution timer ran out
+  kTorsoContact,    ///< the hip (torso box) touched the slope
+  kUpperLegContact, ///< an upper leg touched the slope
+  kArmContact,      ///< an arm touched the slope
+  kLegAboveTorso,   ///< a leg's lowest point rose above the torso
+  kStalled,         ///< at rest for simulation.stall_time (a statically stable body)
+  kNonFinite,       ///< the state turned NaN or infinite: a numerical failure, never a walk
+  kExploded,        ///< a body exceeded simulation.speed_limit: a numerical failure, never a walk
+};
+
+std::string_view ToString(DeathReason r);
+/// True for the two numerical failures, whose fitness is forced to zero.
+constexpr bool IsNumericalFailure(DeathReason r) {
+  return r == DeathReason::kNonFinite || r == DeathReason::kExploded;
+}
+
+struct EnergyBudget {
+  double initial = 0;   ///< total mechanical energy at t = 0 (unit: J)
+  double final = 0;     ///< at death (unit: J)
+  double max_rise = 0;  ///< largest rise of the total above its initial value (unit: J, >= 0)
+};
+
+struct Evaluation {
+  int steps = 0;             ///< S: Fig. 6 double steps
+  double distance = 0;       ///< d: torso travel along the slope (unit: m; negative is uphill)
+  double lifetime = 0;       ///< t (unit: s)
+  double avg_hip = 0;        ///< mean height of the hip above the lower foot (unit: m)
+  double avg_roll = 0;       ///< mean |roll| of the torso (unit: rad)
+  double froude = 0;         ///< Fr = v^2/(g l), v = d/t, l = WalkerSpec::LegLength()
+  double flight_time = 0;    ///< time with no part of the body on the slope (unit: s)
+  double fitness = 0;
+  DeathReason death = DeathReason::kTimeout;
+  EnergyBudget energy;
+  int engine_messages = 0;   ///< ODE warnings/messages raised during the run (should be 0)
+};
+
+/// Eq. (1): d (S + eps) (1/avg_hip) ln(1 + 1/avg_roll) ln(1 + t), and for "running" eq. (1) times
+/// eq. (2): ln(1 + 1/|Fr - Fr0|). Guards: avg_roll, avg_hip and |Fr - Fr0| are floored at the
+/// FitnessDef floors so that a perfectly upright body scores a large finite number; d is used as is
+/// (a body that went uphill scores negative, which selection counts as zero); a numerical failure
+/// scores 0.
+double Fitness(const Evaluation& e, const FitnessDef& def);
+
+nlohmann::json ToJson(const Evaluation& e);
+
+}  // namespace pdw

@@ -1,0 +1,145 @@
+#pragma once
+// One walker on the incline: owns the ODE world built from a WalkerSpec, steps it at a fixed time
+// step, watches the feet, counts steps, applies the death rules and accumulates the metrics.
+// Not thread-safe; independent Simulations may run on different threads at once.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/config.hpp"
+#include "sim/evaluation.hpp"
+#include "sim/step_counter.hpp"
+#include "sim/walker_spec.hpp"
+
+namespace pdw {
+
+/// The rigid bodies, in the order used by trajectories.
+enum class Part : int { kTorso, kUpperLeft, kLowerLeft, kUpperRight, kLowerRight, kCount };
+inline constexpr int kPartCount = static_cast<int>(Part::kCount);
+std::string_view ToString(Part p);
+
+enum class GeomRole { kTorso, kUpperLeg, kLowerLeg, kFoot, kArm };
+std::string_view ToString(GeomRole r);
+
+enum class Side { kCentre, kLeft, kRight };
+std::string_view ToString(Side s);
+
+/// A collision shape, fixed to one body. Renderers draw exactly these.
+struct GeomInfo {
+  enum class Shape { kBox, kCapsule, kSphere } shape;
+  GeomRole role;
+  Side side;                   ///< which side of the body it is on (an arm is on the side opposite its leg)
+  Part part;                   ///< the body it is fixed to
+  Eigen::Vector3d size;        ///< box: edge lengths; capsule: (radius, length, 0); sphere: (radius, 0, 0) (unit: m)
+  Eigen::Vector3d offset;      ///< position in the body frame (unit: m)
+  Eigen::Quaterniond rotation; ///< orientation in the body frame; a capsule's axis is its local z
+};
+std::string_view ToString(GeomInfo::Shape s);
+
+struct EnergyTerms {
+  double kinetic = 0;    ///< (unit: J)
+  double potential = 0;  ///< gravitational, zero at the slope's origin (unit: J)
+  double elastic = 0;    ///< leg springs, hip spring and contact springs (unit: J)
+  double Total() const { return kinetic + potential + elastic; }
+};
+
+struct Pose {
+  Eigen::Vector3d position;     ///< centre of mass, slope frame (unit: m)
+  Eigen::Quaterniond rotation;  ///< body to slope frame
+};
+
+/// Something that happened during the last Step().
+struct SimEvent {
+  enum class Kind { kTouchdown, kPass, kStep } kind;
+  Foot foot;  ///< the foot that touched, that passed, or (kStep) foot A
+};
+
+class Simulation {
+ public:
+  Simulation(const WalkerSpec& spec, const SimulationDef& def);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Advances one time step. Returns false (and does nothing) once the body is dead.
+  bool Step();
+  /// Steps until death (the evolution timer is one of the death rules).
+  void Run();
+
+  bool alive() const { return alive_; }
+  double time() const { return time_; }
+  DeathReason death() const { return death_; }
+  int steps() const { return counter_.steps(); }
+
+  const std::vector<GeomInfo>& geoms() const { return geoms_; }
+  Pose pose(Part p) const;
+  /// Energy of the current state (contact springs as of the last collision pass).
+  EnergyTerms energy() const;
+  /// Contact points with the incline found in the last step (unit: m).
+  const std::vector<Eigen::Vector3d>& contacts() const { return contact_points_; }
+  /// Events of the last Step().
+  const std::vector<SimEvent>& events() const { return events_; }
+  /// Angle between the legs, left leg forward positive (unit: rad).
+  double InterLegAngle() const;
+  /// Leg spring extension from its rest length, left and right (unit: m; negative is compression).
+  std::array<double, 2> LegExtension() const;
+  /// Position of each foot's reference point (sphere centre, or lower leg's end cap centre).
+  Eigen::Vector3d FootPoint(Foot f) const;
+  /// Height of each leg's lowest point above the incline (unit: m).
+  double FootHeight(Foot f) const;
+
+  /// The metrics so far, with fitness and energy budget.
+  Evaluation Result(const FitnessDef& fitness) const;
+
+  const WalkerSpec& spec() const { return spec_; }
+
+ private:
+  struct Ode;
+  void Build();
+  void Collide();
+  void ApplyLegSprings();
+  void Sense();
+  void Die(DeathReason r);
+
+  WalkerSpec spec_;
+  SimulationDef def_;
+  std::unique_ptr<Ode> ode_;
+  std::vector<GeomInfo> geoms_;
+
+  bool alive_ = true;
+  DeathReason death_ = DeathReason::kTimeout;
+  double time_ = 0.0;
+  long long tick_ = 0;
+  StepCounter counter_;
+  std::vector<SimEvent> events_;
+  std::vector<Eigen::Vector3d> contact_points_;
+
+  // Accumulated metrics.
+  double torso_x0_ = 0.0;
+  double hip_integral_ = 0.0;
+  double roll_integral_ = 0.0;
+  double flight_time_ = 0.0;
+  double stall_clock_ = 0.0;
+  double initial_energy_ = 0.0;
+  double last_energy_ = 0.0;
+  double max_rise_ = 0.0;
+  int messages_at_start_ = 0;
+};
+
+/// Simulates one body from birth to death. `observer`, if given, is called once after construction
+/// and after every step (for trajectories); it must not change the simulation.
+class SimulationObserver {
+ public:
+  virtual ~SimulationObserver() = default;
+  virtual void OnStart(const Simulation&) {}
+  virtual void OnStep(const Simulation&) {}
+  virtual void OnEnd(const Simulation&, const Evaluation&) {}
+};
+Evaluation Simulate(const WalkerSpec& spec, const Config& config, SimulationObserver* observer = nullptr);
+
+}  // namespace pdw

@@ -1,0 +1,65 @@
+#include "sim/walker_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace pdw {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+}
+
+double WalkerSpec::LegLength() const {
+  const double shank_end = upper.length + lower.length;
+  double lowest = shank_end + lower.radius;
+  if (feet) lowest = std::max(lowest, shank_end + foot_drop + foot_radius);
+  return lowest;
+}
+
+double WalkerSpec::TotalMass() const {
+  return torso_mass + 2.0 * (upper.mass + lower.mass + arm.mass + (feet ? foot_mass : 0.0));
+}
+
+WalkerSpec MakeWalkerSpec(const Genome& g, const Config& c) {
+  WalkerSpec s;
+  s.slope = g[Gene::slope] * kDeg;
+  s.gravity = c.world.gravity;
+  s.friction = c.world.friction;
+  s.contact_stiffness = c.world.contact_stiffness;
+  s.contact_damping = c.world.contact_damping;
+  s.time_step = c.world.time_step;
+
+  s.torso_mass = g[Gene::m_h];
+  s.torso_side = g[Gene::WH_torso];
+  s.hip_width = g[Gene::hip_len];
+  s.upper = {g[Gene::r_l1], g[Gene::l_l1], g[Gene::m_l1]};
+  s.lower = {g[Gene::r_l2], g[Gene::l_l2], g[Gene::m_l2]};
+  s.arm = {c.body.arm_radius_fraction * g[Gene::r_l1], c.body.arm_length_fraction * g[Gene::l_l1],
+           c.body.arm_mass_fraction * g[Gene::m_l1]};
+  // Arms hang just outside both the torso and the legs, so that they read as arms in pictures.
+  s.arm_offset = std::max(0.5 * s.hip_width + s.upper.radius, 0.5 * s.torso_side) + s.arm.radius + 0.005;
+  s.feet = c.world.feet;
+  s.foot_radius = g[Gene::r_foot];
+  s.foot_mass = g[Gene::m_foot];
+  s.foot_drop = g[Gene::h_foot];
+  s.foot_forward = g[Gene::foot_x];
+
+  s.leg_stiffness = g[Gene::k_leg];
+  s.leg_damping = g[Gene::c_leg];
+  s.leg_compression_max = std::min(c.body.leg_compression_max, 0.9 * s.lower.length);
+  s.leg_extension_max = c.body.leg_extension_max;
+  // Table I gives the hip spring per degree: N m/deg * (180/pi) = N m/rad, and likewise the damper.
+  s.hip_stiffness = g[Gene::kappa_hip] / kDeg;
+  s.hip_damping = g[Gene::C_hip] / kDeg;
+  s.hip_rest = c.body.hip_rest_deg * kDeg;
+
+  s.roll0 = g[Gene::r_ini] * kDeg;
+  s.pitch0 = g[Gene::p_ini] * kDeg;
+  s.split0 = g[Gene::theta_ini] * kDeg;
+  s.speed0 = g[Gene::v_ini];
+  s.split_rate0 = g[Gene::omega_ini] * kDeg;
+  return s;
+}
+
+}  // namespace pdw
