@@ -22,6 +22,8 @@ target_link_libraries(pdw_core
 add_executable(pdw
   cli/main.cpp
   cli/simulate_command.cpp
+  cli/report_command.cpp
 )
 target_link_libraries(pdw PRIVATE pdw::core CLI11::CLI11 pdw_options)
 set_target_properties(pdw PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(pdw PRIVATE pdw::reports)  # pdw report (reports/)

@@ -1,0 +1,59 @@
+#pragma once
+// The numbers behind each figure, computed from a RunData alone. Pure functions: no files, no
+// plotting, so tests can check them against the run's own files.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "reports/run_data.hpp"
+
+namespace pdw::reports {
+
+/// One generation of a run, computed from individuals.csv.
+struct GenerationStats {
+  int generation = 0;
+  int population = 0;                 ///< rows of individuals.csv in this generation
+  std::int64_t bodies_tested = 0;     ///< individuals so far, this generation included (the common axis)
+  double fitness_max = 0, fitness_mean = 0, fitness_median = 0, fitness_min = 0;
+  int steps_max = 0;                  ///< Figs. 8 and 9
+  double steps_mean = 0;              ///< Figs. 8 and 9
+  std::array<int, kDeathReasons.size()> deaths{};  ///< individuals per cause of death
+};
+
+/// Per generation, in increasing generation order (generations absent from the file are absent here).
+std::vector<GenerationStats> ComputeGenerationStats(const RunData& run);
+
+/// Fig. 7: a histogram of fitness per generation, fitness in percent of the run's maximum.
+struct FitnessDensity {
+  int bins = 0;                       ///< equal bins over [0, 100] percent
+  double run_max = 0;                 ///< the run's largest fitness (100 percent)
+  std::vector<int> generations;       ///< the generation of each row of counts
+  std::vector<std::vector<int>> counts;  ///< [row][bin]; each row sums to that generation's population
+  std::vector<double> mean_percent;   ///< average fitness of each generation in percent of run_max
+};
+
+/// NOTE: fitness below zero (a body that went uphill) falls in the lowest bin, as selection counts it
+/// as zero; when no body scored above zero, every body is in the lowest bin.
+FitnessDensity ComputeFitnessDensity(const RunData& run, const std::vector<GenerationStats>& stats, int bins = 50);
+
+/// The percent of `run_max` that `fitness` is, clamped to [0, 100] (0 when run_max <= 0).
+double PercentOfMax(double fitness, double run_max);
+
+/// One line of the comparison between runs.
+struct RunSummary {
+  std::string name;
+  double slope_deg = 0;               ///< RunData::SlopeDeg (unit: degree)
+  bool feet = true;                   ///< world.feet
+  int population = 0;                 ///< evolution.population of the config
+  int generations = 0;                ///< generations present in individuals.csv
+  std::int64_t bodies_tested = 0;     ///< rows of individuals.csv
+  int best_steps = 0;                 ///< the most steps any body took
+  double best_fitness = 0;            ///< the largest fitness of the run
+  double final_mean_steps = 0;        ///< steps_mean of the last generation
+  double wall_time = 0;               ///< sum of generations.csv wall_time (unit: s)
+};
+
+RunSummary Summarize(const RunData& run, const std::vector<GenerationStats>& stats);
+
+}  // namespace pdw::reports

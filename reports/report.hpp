@@ -1,0 +1,33 @@
+#pragma once
+// pdw report: one index.html for one or more run directories, with every figure as PNG and SVG, the
+// CSV and gnuplot script behind it, the champion's genome and metrics, and its video and filmstrip.
+// The page uses relative links only and inline CSS, so it works opened straight from disk.
+
+#include <string>
+#include <vector>
+
+namespace pdw::reports {
+
+struct ReportOptions {
+  /// The pdw executable whose `render` subcommand makes the champion's video and filmstrip; empty
+  /// (or one without `render`) leaves them out and the page says "video not available".
+  std::string pdw_binary;
+  bool render = true;       ///< false: never call the renderer (copies from the run directory still happen)
+  int density_bins = 50;    ///< Fig. 7's fitness bins over [0, 100] percent (range [2, 1000])
+};
+
+/// What was written, for the command's summary line and for tests.
+struct ReportResult {
+  std::string index_html;              ///< OUT/index.html
+  std::vector<std::string> run_folders;///< OUT/<label> for each run, in the order given
+  int figures = 0;                     ///< figures drawn (each as PNG and SVG)
+  int videos = 0;                      ///< champions with a video on the page
+};
+
+/// Builds the report of `run_dirs` into `out_dir` (created if needed). Reads only the run files;
+/// throws InputError for a missing or corrupt run file (before anything is written) and
+/// std::runtime_error when gnuplot fails.
+ReportResult BuildReport(const std::vector<std::string>& run_dirs, const std::string& out_dir,
+                         const ReportOptions& options);
+
+}  // namespace pdw::reports

@@ -1,0 +1,14 @@
+# reports_tests: pdw report from small runs, and its page in a headless browser.
+# NOTE: tests/CMakeLists.txt finds GTest for every suite; these two lines only make this folder stand
+# on its own (both are no-ops the second time).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(reports_tests
+  report_test.cpp
+  report_browser_test.cpp
+)
+target_link_libraries(reports_tests PRIVATE pdw::reports pdw::reports_synthetic GTest::gtest_main pdw_options)
+target_include_directories(reports_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(reports_tests PRIVATE PDW_BINARY="$<TARGET_FILE:pdw>")
+add_dependencies(reports_tests pdw)
+gtest_discover_tests(reports_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
