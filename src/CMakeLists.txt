@@ -6,6 +6,7 @@ add_library(pdw_core
   core/genome.cpp
   sim/walker_spec.cpp
   sim/ode_support.cpp
+  sim/springs.cpp
   sim/step_counter.cpp
   sim/foot_sensor.cpp
   sim/evaluation.cpp

@@ -51,6 +51,19 @@ void EnsureOdeForThisThread() {
 
 int OdeMessageCount() { return t_message_count; }
 
+OdeWorld::OdeWorld() {
+  EnsureOdeForThisThread();
+  threading_.reset(dThreadingAllocateSelfThreadedImplementation());
+  world_ = dWorldCreate();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_.get()),
+                                       threading_.get());
+}
+
+OdeWorld::~OdeWorld() {
+  dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
+  dWorldDestroy(world_);
+}
+
 SoftConstraint ImplicitSpring(double k, double c, double h) {
   const double denom = h * k + c;
   if (denom <= 0.0) return {0.0, 0.0};

@@ -25,12 +25,30 @@ void EnsureOdeForThisThread();
 /// count before and after; the test fixture fails on any.
 int OdeMessageCount();
 
-struct WorldDeleter { void operator()(dxWorld* w) const { dWorldDestroy(w); } };
 struct GeomDeleter { void operator()(dxGeom* g) const { dGeomDestroy(g); } };
 struct JointGroupDeleter { void operator()(dxJointGroup* g) const { dJointGroupDestroy(g); } };
-using WorldPtr = std::unique_ptr<dxWorld, WorldDeleter>;
+struct ThreadingDeleter {
+  void operator()(dxThreadingImplementation* t) const { dThreadingFreeImplementation(t); }
+};
 using GeomPtr = std::unique_ptr<dxGeom, GeomDeleter>;
 using JointGroupPtr = std::unique_ptr<dxJointGroup, JointGroupDeleter>;
+using ThreadingPtr = std::unique_ptr<dxThreadingImplementation, ThreadingDeleter>;
+
+/// A world that owns its stepping "threading implementation". NOTE: ODE's default one is a single
+/// process-wide object whose fake wait/wakeup asserts when two threads step worlds at once; each
+/// world gets its own self-threaded one instead. Destroys the world before the implementation.
+class OdeWorld {
+ public:
+  OdeWorld();
+  ~OdeWorld();
+  OdeWorld(const OdeWorld&) = delete;
+  OdeWorld& operator=(const OdeWorld&) = delete;
+  dWorldID get() const { return world_; }
+
+ private:
+  ThreadingPtr threading_;
+  dWorldID world_ = nullptr;
+};
 
 /// The soft, frictional contact every pdw body makes with the incline.
 struct ContactModel {

@@ -6,6 +6,7 @@
 
 #include "sim/foot_sensor.hpp"
 #include "sim/ode_support.hpp"
+#include "sim/springs.hpp"
 
 namespace pdw {
 
@@ -109,16 +110,14 @@ double LowestPoint(const GeomInfo::Shape shape, const Vector3d& size, const Vect
 }  // namespace
 
 struct Simulation::Ode {
-  WorldPtr world;
+  std::unique_ptr<OdeWorld> world;
   JointGroupPtr contact_group;
   GeomPtr plane;
   std::array<dBodyID, kPartCount> bodies{};
   std::vector<GeomPtr> geoms;  // parallel to Simulation::geoms_
   dJointID hip_torso = nullptr;  // torso - upper left, free
   dJointID hip_split = nullptr;  // upper left - upper right, carries the hip spring
-  std::array<dJointID, 2> knee{};  // upper - lower sliders, carry the leg springs
-  std::array<bool, 2> knee_at_stop{};
-  SoftConstraint leg_soft{}, hip_soft{};
+  std::array<SliderSpring, 2> knee{};  // upper - lower sliders, carry the leg springs
   double hip_angle_offset = 0;  // InterLegAngle = offset - hinge angle
   dSurfaceParameters surface{};
   std::array<dJointFeedback, kMaxContacts> feedback{};
@@ -151,8 +150,8 @@ Simulation::~Simulation() {
 void Simulation::Build() {
   Ode& o = *ode_;
   const WalkerSpec& s = spec_;
-  o.world.reset(dWorldCreate());
-  dWorldID w = o.world.get();
+  o.world = std::make_unique<OdeWorld>();
+  dWorldID w = o.world->get();
   dWorldSetGravity(w, s.gravity * std::sin(s.slope), 0.0, -s.gravity * std::cos(s.slope));
   // Joint error correction: ERP 0.2 is ODE's default; a tiny CFM keeps the direct solver regular.
   dWorldSetERP(w, 0.2);
@@ -206,7 +205,7 @@ void Simulation::Build() {
       lowest = std::min(lowest, LowestPoint(piece.shape, piece.size, p.origin + p.frame * piece.centre, p.frame));
     }
   }
-  const Vector3d lift(0, 0, -lowest);
+  const Vector3d lift(0, 0, s.drop_height - lowest);
   for (auto& p : parts) p.origin += lift;
   for (auto& hp : hip_point) hp += lift;
 
@@ -282,25 +281,16 @@ void Simulation::Build() {
   // The hinge reads 0 now, and grows as the left leg turns positively about +y relative to the
   // right, which closes the split: InterLegAngle = split0 - hinge angle.
   o.hip_angle_offset = s.split0;
-  o.hip_soft = ImplicitSpring(s.hip_stiffness, s.hip_damping, s.time_step);
-  if (o.hip_soft.cfm > 0) {
-    const double rest = o.hip_angle_offset - s.hip_rest;
-    dJointSetHingeParam(o.hip_split, dParamLoStop, rest);
-    dJointSetHingeParam(o.hip_split, dParamHiStop, rest);
-    dJointSetHingeParam(o.hip_split, dParamStopERP, o.hip_soft.erp);
-    dJointSetHingeParam(o.hip_split, dParamStopCFM, o.hip_soft.cfm);
-  }
+  SetHingeSpring(o.hip_split, s.hip_stiffness, s.hip_damping, o.hip_angle_offset - s.hip_rest, s.time_step);
 
-  o.leg_soft = ImplicitSpring(s.leg_stiffness, s.leg_damping, s.time_step);
   for (int leg = 0; leg < 2; ++leg) {
     dJointID j = dJointCreateSlider(w, nullptr);
     dJointAttach(j, leg == 0 ? ul : ur, leg == 0 ? ll : lr);
     const Vector3d up = leg_rot[leg].col(2);  // from foot to hip: extension is positive
     dJointSetSliderAxis(j, up.x(), up.y(), up.z());
-    o.knee[leg] = j;
-    o.knee_at_stop[leg] = true;  // forces the first ApplyLegSprings to set the spring mode
+    o.knee[leg] = SliderSpring(j, s.leg_stiffness, s.leg_damping, s.leg_compression_max, s.leg_extension_max,
+                               s.time_step);
   }
-  ApplyLegSprings();
 
   const double weight = s.TotalMass() * s.gravity * std::cos(s.slope);
   for (int f = 0; f < 2; ++f) {
@@ -313,37 +303,6 @@ void Simulation::Build() {
   torso_x0_ = pose(Part::kTorso).position.x();
   Collide();
   initial_energy_ = last_energy_ = energy().Total();
-}
-
-void Simulation::ApplyLegSprings() {
-  Ode& o = *ode_;
-  for (int leg = 0; leg < 2; ++leg) {
-    dJointID j = o.knee[leg];
-    const double x = dJointGetSliderPosition(j);
-    const bool beyond = x < -spec_.leg_compression_max || x > spec_.leg_extension_max;
-    if (beyond != o.knee_at_stop[leg]) {
-      o.knee_at_stop[leg] = beyond;
-      if (beyond) {
-        // At a travel limit the stop is hard, and the spring (whose length the stop now holds)
-        // acts as an explicit force, which is stable there.
-        dJointSetSliderParam(j, dParamLoStop, -spec_.leg_compression_max);
-        dJointSetSliderParam(j, dParamHiStop, spec_.leg_extension_max);
-        dJointSetSliderParam(j, dParamStopERP, 0.2);
-        dJointSetSliderParam(j, dParamStopCFM, 1e-10);
-      } else {
-        // Within travel the spring-damper is the stop itself, at the rest length: implicit, so a
-        // stiff spring cannot blow up at this time step.
-        dJointSetSliderParam(j, dParamLoStop, 0.0);
-        dJointSetSliderParam(j, dParamHiStop, 0.0);
-        dJointSetSliderParam(j, dParamStopERP, o.leg_soft.erp);
-        dJointSetSliderParam(j, dParamStopCFM, o.leg_soft.cfm);
-      }
-    }
-    if (beyond) {
-      const double v = dJointGetSliderPositionRate(j);
-      dJointAddSliderForce(j, -spec_.leg_stiffness * x - spec_.leg_damping * v);
-    }
-  }
 }
 
 void Simulation::Collide() {
@@ -374,7 +333,7 @@ void Simulation::Collide() {
       dContact c{};
       c.surface = o.surface;
       c.geom = buf[k];
-      dJointID j = dJointCreateContact(o.world.get(), o.contact_group.get(), &c);
+      dJointID j = dJointCreateContact(o.world->get(), o.contact_group.get(), &c);
       dJointAttach(j, dGeomGetBody(buf[k].g1), dGeomGetBody(buf[k].g2));
       dJointSetFeedback(j, &o.feedback[o.made.size()]);
       o.made.push_back({foot, buf[k].depth});
@@ -391,8 +350,14 @@ bool Simulation::Step() {
     Die(o.forbidden_reason);
     return false;
   }
-  ApplyLegSprings();
-  dWorldStep(o.world.get(), spec_.time_step);
+  // NOTE: checked before stepping, not only after: Debian's ODE keeps its debug assertions, and it
+  // aborts on normalising a non-finite quaternion inside dWorldStep.
+  if (const auto failure = NumericalFailure()) {
+    Die(*failure);
+    return false;
+  }
+  for (SliderSpring& k : o.knee) k.BeforeStep();
+  dWorldStep(o.world->get(), spec_.time_step);
   o.foot_force = {0.0, 0.0};
   for (std::size_t k = 0; k < o.made.size(); ++k) {
     if (o.made[k].foot < 0) continue;
@@ -402,20 +367,9 @@ bool Simulation::Step() {
   const bool airborne = !o.any_contact;
   ++tick_;
   time_ = tick_ * spec_.time_step;  // not a running sum: no drift over long lives
-
-  // A state that is no longer finite or is running away is a numerical failure, never a walk.
-  for (dBodyID b : o.bodies) {
-    const Vector3d p = ToEigen(dBodyGetPosition(b));
-    const Vector3d v = ToEigen(dBodyGetLinearVel(b));
-    const Vector3d w = ToEigen(dBodyGetAngularVel(b));
-    if (!p.allFinite() || !v.allFinite() || !w.allFinite()) {
-      Die(DeathReason::kNonFinite);
-      return false;
-    }
-    if (v.norm() > def_.speed_limit || w.norm() > 20.0 * def_.speed_limit) {
-      Die(DeathReason::kExploded);
-      return false;
-    }
+  if (const auto failure = NumericalFailure()) {
+    Die(*failure);
+    return false;
   }
 
   Collide();
@@ -427,6 +381,19 @@ bool Simulation::Step() {
   if (!alive_) return false;
   if (time_ >= def_.max_time - 0.5 * spec_.time_step) Die(DeathReason::kTimeout);
   return alive_;
+}
+
+std::optional<DeathReason> Simulation::NumericalFailure() const {
+  // A state that is no longer finite or is running away is a numerical failure, never a walk.
+  for (dBodyID b : ode_->bodies) {
+    const Vector3d p = ToEigen(dBodyGetPosition(b));
+    const Vector3d v = ToEigen(dBodyGetLinearVel(b));
+    const Vector3d w = ToEigen(dBodyGetAngularVel(b));
+    if (!p.allFinite() || !v.allFinite() || !w.allFinite()) return DeathReason::kNonFinite;
+    // The angular bound is the linear one at 5 cm from the centre.
+    if (v.norm() > def_.speed_limit || w.norm() > 20.0 * def_.speed_limit) return DeathReason::kExploded;
+  }
+  return std::nullopt;
 }
 
 void Simulation::Sense() {
@@ -484,7 +451,7 @@ double Simulation::InterLegAngle() const {
 }
 
 std::array<double, 2> Simulation::LegExtension() const {
-  return {dJointGetSliderPosition(ode_->knee[0]), dJointGetSliderPosition(ode_->knee[1])};
+  return {ode_->knee[0].Extension(), ode_->knee[1].Extension()};
 }
 
 Eigen::Vector3d Simulation::FootPoint(Foot f) const {
@@ -523,7 +490,7 @@ EnergyTerms Simulation::energy() const {
   const Ode& o = *ode_;
   EnergyTerms e;
   dVector3 grav;
-  dWorldGetGravity(o.world.get(), grav);
+  dWorldGetGravity(o.world->get(), grav);
   const Vector3d gv = ToEigen(grav);
   for (dBodyID b : o.bodies) {
     dMass m;
@@ -538,10 +505,7 @@ EnergyTerms Simulation::energy() const {
     e.kinetic += 0.5 * m.mass * v.squaredNorm() + 0.5 * wb.dot(inertia * wb);
     e.potential -= m.mass * gv.dot(ToEigen(dBodyGetPosition(b)));
   }
-  for (int leg = 0; leg < 2; ++leg) {
-    const double x = dJointGetSliderPosition(o.knee[leg]);
-    e.elastic += 0.5 * spec_.leg_stiffness * x * x;
-  }
+  for (const SliderSpring& k : o.knee) e.elastic += k.Energy();
   const double dtheta = InterLegAngle() - spec_.hip_rest;
   e.elastic += 0.5 * spec_.hip_stiffness * dtheta * dtheta;
   for (const auto& c : o.made) e.elastic += 0.5 * spec_.contact_stiffness * c.depth * c.depth;

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,8 +103,8 @@ class Simulation {
   struct Ode;
   void Build();
   void Collide();
-  void ApplyLegSprings();
   void Sense();
+  std::optional<DeathReason> NumericalFailure() const;
   void Die(DeathReason r);
 
   WalkerSpec spec_;

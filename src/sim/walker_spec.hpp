@@ -56,6 +56,7 @@ struct WalkerSpec {
   double split0 = 0;             ///< angle between the legs, left leg forward (unit: rad)
   double speed0 = 0;             ///< initial speed down the slope (unit: m s^-1)
   double split_rate0 = 0;        ///< initial rate of the angle between the legs (unit: rad s^-1)
+  double drop_height = 0;        ///< start this high above the incline (unit: m; 0 rests on it, as the paper)
 
   /// Hip axis to the lowest point of a straight leg at rest (unit: m): the l of the Froude number.
   double LegLength() const;

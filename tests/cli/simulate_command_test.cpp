@@ -1,0 +1,95 @@
+// The pdw binary as a user runs it: exit codes and one-line messages.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <unistd.h>
+#include <algorithm>
+
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out;
+};
+
+CliRun Pdw(const std::string& args) {
+  const std::string cmd = std::string(PDW_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+const std::string kSrc = PDW_SOURCE_DIR;
+const std::string kRef = "--config " + kSrc + "/configs/reference.yaml --genome " + kSrc + "/configs/genomes/reference.json";
+
+std::filesystem::path TempFile(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pdw_cli_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto p = dir / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST(SimulateCommand, PrintsTheResultAsJson) {
+  const CliRun r = Pdw("simulate " + kRef + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"steps", "distance", "lifetime", "avg_hip", "avg_roll", "froude", "flight_time",
+                          "fitness", "death_reason", "energy"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_TRUE(j["energy"].contains("max_rise"));
+}
+
+TEST(SimulateCommand, BadInputIsExitCodeTwoWithOneLine) {
+  const auto bad_config = TempFile("bad.yaml", "world:\n  slope_deg: 99\n");
+  CliRun r = Pdw("simulate --config " + bad_config.string() + " --genome " + kSrc + "/configs/genomes/reference.json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("bad.yaml:2: world.slope_deg: 99 is out of range [0, 45] degree"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+
+  const auto bad_genome = TempFile("bad.json", "{\"genes\": {\"m_h\": 1}}");
+  r = Pdw("simulate --config " + kSrc + "/configs/reference.yaml --genome " + bad_genome.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("bad.json: genes.r_ini: missing"), std::string::npos) << r.out;
+
+  r = Pdw("simulate --config " + kSrc + "/configs/reference.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--genome is required"), std::string::npos) << r.out;
+
+  r = Pdw("simulate " + kRef + " --frobnicate");
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST(SimulateCommand, WritesATrajectoryOnlyWhenComplete) {
+  const auto dir = TempFile("x", "").parent_path();
+  const auto traj = dir / "walk.jsonl";
+  std::filesystem::remove(traj);
+  const CliRun r = Pdw("simulate " + kRef + " --trajectory " + traj.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_TRUE(std::filesystem::exists(traj));
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "left behind: " << e.path();
+  }
+}
+
+TEST(Cli, HelpListsTheCommands) {
+  const CliRun r = Pdw("--help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("simulate"), std::string::npos);
+  EXPECT_EQ(Pdw("simulate --help").code, 0);
+  EXPECT_EQ(Pdw("").code, 2);
+}
+
+}  // namespace

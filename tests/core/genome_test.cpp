@@ -1,0 +1,91 @@
+#include "core/genome.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/input_error.hpp"
+
+namespace pdw {
+namespace {
+
+const std::string kReference = std::string(PDW_SOURCE_DIR) + "/configs/genomes/reference.json";
+
+std::string ErrorOf(const nlohmann::json& j) {
+  try {
+    GenomeFromJson(j, Config::Defaults(), "g.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+nlohmann::json ReferenceJson() {
+  const Genome g = LoadGenome(kReference, Config::Defaults());
+  nlohmann::json genes = GenesToJson(g);
+  genes.erase("v_ini");
+  genes.erase("omega_ini");
+  genes.erase("slope");
+  return {{"genes", genes}};
+}
+
+TEST(Genome, ReferenceLoadsAndOptionalGenesComeFromTheConfig) {
+  Config c = Config::Defaults();
+  c.genes[Index(Gene::slope)].fixed = 17.0;
+  const Genome g = GenomeFromJson(ReferenceJson(), c, "g.json");
+  EXPECT_DOUBLE_EQ(g[Gene::slope], 17.0);
+  EXPECT_DOUBLE_EQ(g[Gene::v_ini], 0.0);
+}
+
+TEST(Genome, JsonRoundTripIsExact) {
+  Genome g = GenomeFromJson(ReferenceJson(), Config::Defaults(), "g.json");
+  g[Gene::k_leg] = 1234.5678901234567;
+  const Genome back = GenomeFromJson(nlohmann::json::parse(nlohmann::json{{"genes", GenesToJson(g)}}.dump()),
+                                     Config::Defaults(), "g.json");
+  EXPECT_EQ(back, g);
+  EXPECT_EQ(back.Hash(), g.Hash());
+}
+
+TEST(Genome, RejectsMissingGene) {
+  nlohmann::json j = ReferenceJson();
+  j["genes"].erase("k_leg");
+  EXPECT_NE(ErrorOf(j).find("g.json: genes.k_leg: missing; every Table I gene is required"), std::string::npos);
+}
+
+TEST(Genome, RejectsUnknownGeneAndUnknownKey) {
+  nlohmann::json j = ReferenceJson();
+  j["genes"]["knee"] = 1.0;
+  EXPECT_NE(ErrorOf(j).find("g.json: genes.knee: unknown gene; allowed: r_ini"), std::string::npos);
+  nlohmann::json k = ReferenceJson();
+  k["colour"] = "red";
+  EXPECT_NE(ErrorOf(k).find("g.json: colour: unknown key; allowed: genes"), std::string::npos);
+}
+
+TEST(Genome, RejectsOutOfRangeAndNonNumericGenes) {
+  nlohmann::json j = ReferenceJson();
+  j["genes"]["m_h"] = 50.0;
+  EXPECT_NE(ErrorOf(j).find("genes.m_h: 50.000000 is out of range [1, 10] kg"), std::string::npos) << ErrorOf(j);
+  j["genes"]["m_h"] = "heavy";
+  EXPECT_NE(ErrorOf(j).find("genes.m_h: must be a number (kg)"), std::string::npos);
+}
+
+TEST(Genome, RejectsMalformedFile) {
+  EXPECT_NE(ErrorOf(nlohmann::json::array()).find("must be a JSON object"), std::string::npos);
+  try {
+    LoadGenome(std::string(PDW_SOURCE_DIR) + "/CMakeLists.txt", Config::Defaults());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("CMakeLists.txt: malformed JSON"), std::string::npos);
+  }
+}
+
+TEST(Genome, FixedGenesOverrideOnlyWhatTheConfigFixes) {
+  Config c = ParseConfig("genes: {m_h: {fixed: 3}}\n", "t.yaml");
+  const Genome g = GenomeFromJson(ReferenceJson(), Config::Defaults(), "g.json");
+  const Genome f = ApplyFixedGenes(g, c);
+  EXPECT_DOUBLE_EQ(f[Gene::m_h], 3.0);
+  EXPECT_DOUBLE_EQ(f[Gene::k_leg], g[Gene::k_leg]);
+}
+
+}  // namespace
+}  // namespace pdw
