@@ -102,6 +102,7 @@ Figure WriteFitnessDensityFigure(const std::string& dir, const RunData& run, con
      << "set title " << Quoted("Fitness density, " + RunLabel(run)) << "\n"
      << "set xlabel 'generation'\nset ylabel 'fitness (percent of the run maximum)'\n"
      << "set cblabel 'fraction of the generation'\n"
+     << "set xrange [" << d.generations.front() - 0.5 << ":" << d.generations.back() + 0.5 << "]\n"
      << "set yrange [0:100]\n"
      << "set cbrange [0:*]\n"
      << "# Empty cells stay white; the first bodies in a cell already show.\n"
@@ -134,7 +135,8 @@ Figure WriteStepsFigure(const std::string& dir, const RunData& run, const std::v
   std::ostringstream gp;
   gp << Prologue(f.stem, "Figs. 8 and 9: maximum and average steps per generation, " + RunLabel(run))
      << "set title " << Quoted("Steps, " + RunLabel(run)) << "\n"
-     << "set xlabel 'generation'\nset ylabel 'steps'\nset yrange [0:*]\n"
+     << "set xlabel 'generation'\nset ylabel 'steps'\nset yrange [0:*]\nset autoscale xfix\n"
+     << "set offsets 0, 0, graph 0.05, 0\n"
      << "plot 'steps.csv' using 1:2 with steps lw 2 lc rgb '#1f77b4' title 'maximum', \\\n"
      << "     'steps.csv' using 1:3 with lines lw 2 lc rgb '#ff7f0e' title 'average'\n"
      << Epilogue(f.stem);
@@ -157,7 +159,7 @@ Figure WriteFitnessFigure(const std::string& dir, const RunData& run, const std:
   std::ostringstream gp;
   gp << Prologue(f.stem, "Maximum and mean fitness per generation, " + RunLabel(run))
      << "set title " << Quoted("Fitness, " + RunLabel(run)) << "\n"
-     << "set xlabel 'generation'\nset ylabel 'fitness'\n"
+     << "set xlabel 'generation'\nset ylabel 'fitness'\nset autoscale xfix\n"
      << "plot 'fitness.csv' using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'maximum', \\\n"
      << "     'fitness.csv' using 1:3 with lines lw 2 lc rgb '#ff7f0e' title 'mean', \\\n"
      << "     'fitness.csv' using 1:4 with lines lw 1 dt 2 lc rgb '#2ca02c' title 'median', \\\n"
@@ -186,6 +188,8 @@ Figure WriteDeathsFigure(const std::string& dir, const RunData& run, const std::
   gp << Prologue(f.stem, "Causes of death per generation (stacked), " + RunLabel(run))
      << "set title " << Quoted("Causes of death, " + RunLabel(run)) << "\n"
      << "set xlabel 'generation'\nset ylabel 'bodies'\nset yrange [0:*]\n"
+     << "set xrange [" << (stats.empty() ? 0 : stats.front().generation) - 0.5 << ":"
+     << (stats.empty() ? 0 : stats.back().generation) + 0.5 << "]\n"
      << "set style fill solid 1.0 noborder\nset boxwidth 1.0 absolute\n"
      << "colour(i) = word(\"";
   for (std::size_t i = 0; i < kDeathColours.size(); ++i) gp << (i ? " " : "") << kDeathColours[i];
@@ -221,7 +225,7 @@ std::vector<Figure> WriteBodiesTestedFigures(const std::string& dir, const std::
   auto script = [&](const Figure& f, int column, const std::string& ylabel) {
     std::ostringstream gp;
     gp << Prologue(f.stem, f.title) << "set title " << Quoted(f.title) << "\n"
-       << "set xlabel 'bodies tested'\nset ylabel " << Quoted(ylabel) << "\n";
+       << "set xlabel 'bodies tested'\nset ylabel " << Quoted(ylabel) << "\nset autoscale xfix\n";
     gp << "plot ";
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const RunSummary& s = runs[i].summary;
@@ -283,6 +287,8 @@ Figure WriteFeetFigure(const std::string& dir, const std::vector<ComparedRun>& r
   std::ostringstream gp;
   gp << Prologue(f.stem, f.title, 1000, 480) << "set multiplot layout 1,2 title " << Quoted(f.title) << "\n"
      << "set style fill solid 0.8 noborder\nset boxwidth 0.6\nset yrange [0:*]\nset xtics rotate by -30\n"
+     << "# Room above the tallest bar and beside the outer ones.\n"
+     << "set offsets 0.5, 0.5, graph 0.1, 0\n"
      << "unset key\n"
      << "feet_colour(feet) = feet == 1 ? 0x1f77b4 : 0xff7f0e\n"
      << "set ylabel 'best steps'\n"
