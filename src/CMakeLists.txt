@@ -13,6 +13,11 @@ add_library(pdw_core
   sim/simulation.cpp
   sim/trajectory.cpp
   util/atomic_file.cpp
+  evo/operators.cpp
+  evo/population.cpp
+  evo/evaluator.cpp
+  evo/run_directory.cpp
+  evo/evolution.cpp
 )
 add_library(pdw::core ALIAS pdw_core)
 target_include_directories(pdw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -23,6 +28,7 @@ target_link_libraries(pdw_core
 add_executable(pdw
   cli/main.cpp
   cli/simulate_command.cpp
+  cli/evolve_command.cpp
   cli/report_command.cpp
 )
 target_link_libraries(pdw PRIVATE pdw::core CLI11::CLI11 pdw_options)

@@ -12,6 +12,7 @@ namespace pdw::cli {
 using Action = std::function<int()>;
 
 void AddSimulateCommand(CLI::App& app, Action& action);
+void AddEvolveCommand(CLI::App& app, Action& action);
 void AddReportCommand(CLI::App& app, Action& action);
 
 }  // namespace pdw::cli

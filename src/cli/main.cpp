@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "pdw 0.1.0");
   pdw::cli::Action action;
   pdw::cli::AddSimulateCommand(app, action);
+  pdw::cli::AddEvolveCommand(app, action);
   pdw::cli::AddReportCommand(app, action);
   try {
     app.parse(argc, argv);

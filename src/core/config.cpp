@@ -257,15 +257,15 @@ Config ParseConfig(const std::string& yaml_text, const std::string& source) {
 
   SectionReader e(top.Take("evolution"), source, "evolution");
   e.Integer("population", c.evolution.population, 4, 100000);
-  if (c.evolution.population % 2 != 0) {
+  if (c.evolution.population % 4 != 0) {
     e.Fail(root["evolution"]["population"], "evolution.population",
-           std::to_string(c.evolution.population) + " is odd; it must be even (P/2 parents make P/2 offspring)");
+           std::to_string(c.evolution.population) + " is not a multiple of 4 (P/2 parents are paired to make P/2 offspring)");
   }
   e.Integer("generations", c.evolution.generations, 1, 1000000);
   e.Number("crossover_rate", c.evolution.crossover_rate, 0.0, 1.0);
   e.Number("mutation_rate", c.evolution.mutation_rate, 0.0, 1.0);
   e.Number("mutation_amount", c.evolution.mutation_amount, 0.0, 1.0);
-  e.Choice("mutation_scale", c.evolution.mutation_scale, {"value", "range"});
+  e.Choice("mutation_scale", c.evolution.mutation_scale, {"value", "range", "mixed"});
   e.Number("target_fitness", c.evolution.target_fitness, 0.0, 1e300);
   e.Integer("target_steps", c.evolution.target_steps, 0, 1000000);
   e.Number("wall_time_limit", c.evolution.wall_time_limit, 0.0, 1e9, "s");

@@ -67,12 +67,12 @@ struct GeneBounds {
 
 /// The genetic algorithm of Section IV, Table II.
 struct EvolutionDef {
-  int population = 256;                ///< P (even, range [4, 100000])
+  int population = 256;                ///< P (a multiple of 4, range [4, 100000])
   int generations = 100;               ///< G (range [1, 1000000])
   double crossover_rate = 0.7;         ///< p_c, per gene (range [0, 1])
   double mutation_rate = 0.25;         ///< p_m, per gene (range [0, 1])
   double mutation_amount = 0.10;       ///< M: a mutation moves a gene by +-M of its value (range [0, 1])
-  std::string mutation_scale = "value";///< "value" (the paper) or "range" (+-M of the gene's range)
+  std::string mutation_scale = "value";///< "value" (the paper), "range" (+-M of the range), "mixed" (range for genes whose range spans 0)
   double target_fitness = 0.0;         ///< stop once reached (0: never)
   int target_steps = 0;                ///< stop once reached (0: never)
   double wall_time_limit = 0.0;        ///< stop after this long (unit: s; 0: never)

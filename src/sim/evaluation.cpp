@@ -49,3 +49,34 @@ nlohmann::json ToJson(const Evaluation& e) {
 }
 
 }  // namespace pdw
+
+namespace pdw {
+
+std::optional<DeathReason> ParseDeathReason(std::string_view name) {
+  for (int i = 0; i <= static_cast<int>(DeathReason::kExploded); ++i) {
+    if (ToString(static_cast<DeathReason>(i)) == name) return static_cast<DeathReason>(i);
+  }
+  return std::nullopt;
+}
+
+Evaluation EvaluationFromJson(const nlohmann::json& j) {
+  Evaluation e;
+  e.steps = j.at("steps").get<int>();
+  e.distance = j.at("distance").get<double>();
+  e.lifetime = j.at("lifetime").get<double>();
+  e.avg_hip = j.at("avg_hip").get<double>();
+  e.avg_roll = j.at("avg_roll").get<double>();
+  e.froude = j.at("froude").get<double>();
+  e.flight_time = j.at("flight_time").get<double>();
+  e.fitness = j.at("fitness").get<double>();
+  const auto death = ParseDeathReason(j.at("death_reason").get<std::string>());
+  if (!death) throw nlohmann::json::other_error::create(501, "unknown death_reason", &j);
+  e.death = *death;
+  e.energy.initial = j.at("energy").at("initial").get<double>();
+  e.energy.final = j.at("energy").at("final").get<double>();
+  e.energy.max_rise = j.at("energy").at("max_rise").get<double>();
+  e.engine_messages = j.value("engine_messages", 0);
+  return e;
+}
+
+}  // namespace pdw

@@ -2,6 +2,7 @@
 // What one life on the incline produced: the paper's metrics, the fitness, why it ended, and the
 // energy budget. A fall or a divergence is an outcome recorded here, never an exception.
 
+#include <optional>
 #include <string_view>
 
 #include <nlohmann/json_fwd.hpp>
@@ -56,4 +57,11 @@ double Fitness(const Evaluation& e, const FitnessDef& def);
 
 nlohmann::json ToJson(const Evaluation& e);
 
+}  // namespace pdw
+
+namespace pdw {
+/// Inverse of ToJson (for checkpoints); throws nlohmann::json::exception on a malformed object.
+Evaluation EvaluationFromJson(const nlohmann::json& j);
+/// Parses a death reason name; nullopt when unknown.
+std::optional<DeathReason> ParseDeathReason(std::string_view name);
 }  // namespace pdw

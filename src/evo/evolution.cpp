@@ -1,0 +1,77 @@
+#include "evo/evolution.hpp"
+
+#include <chrono>
+
+#include "evo/evaluator.hpp"
+
+namespace pdw {
+
+EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, const std::atomic<bool>& stop,
+                     const std::function<void(const GenerationReport&)>& on_generation) {
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
+  EvolveOutcome out;
+  RunState& state = out.state;
+  RunDirectory run = options.resume ? RunDirectory::Resume(options.out_dir, config, state)
+                                    : RunDirectory::Create(options.out_dir, config);
+  if (state.finished) {
+    out.already_finished = true;
+    out.stop_reason = state.stop_reason;
+    return out;
+  }
+  const EvolutionDef& e = config.evolution;
+  while (true) {
+    const int g = state.generation + 1;
+    const auto gen_start = Clock::now();
+    Population pop = g == 0 ? InitialPopulation(config, state.next_id)
+                            : NextGeneration(state.population, config, g, state.next_id);
+    EvaluationCounts counts;
+    if (!EvaluatePopulation(pop, state.population, config, options.workers, stop, counts)) {
+      out.interrupted = true;
+      out.stop_reason = "interrupted";
+      return out;
+    }
+    // The champion: highest fitness ever; the earliest wins a tie.
+    for (const Individual& ind : pop) {
+      if (!state.champion || ind.result.fitness > state.champion->result.fitness) {
+        state.champion = ind;
+        state.champion_generation = g;
+      }
+    }
+    const Individual* best = &pop[0];
+    int most_steps = 0;
+    for (const Individual& ind : pop) {
+      if (ind.result.fitness > best->result.fitness) best = &ind;
+      most_steps = std::max(most_steps, ind.result.steps);
+    }
+    state.generation = g;
+    state.population = std::move(pop);
+    const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+    if (g + 1 >= e.generations) state.stop_reason = "generations";
+    else if (e.target_fitness > 0 && state.champion->result.fitness >= e.target_fitness) state.stop_reason = "target_fitness";
+    else if (e.target_steps > 0 && most_steps >= e.target_steps) state.stop_reason = "target_steps";
+    state.finished = !state.stop_reason.empty();
+    GenerationSummary summary{g, counts, std::chrono::duration<double>(Clock::now() - gen_start).count()};
+    run.WriteGeneration(state.population, summary, state);
+    if (on_generation) {
+      on_generation({g, e.generations, counts, summary.wall_time, elapsed, best->result.fitness, most_steps,
+                     state.champion->result.fitness});
+    }
+    if (state.finished) {
+      out.stop_reason = state.stop_reason;
+      return out;
+    }
+    // NOTE: a wall-clock stop leaves the run unfinished on purpose: --resume continues it.
+    if (e.wall_time_limit > 0 && elapsed >= e.wall_time_limit) {
+      out.stop_reason = "wall_time_limit";
+      return out;
+    }
+    if (stop.load()) {
+      out.interrupted = true;
+      out.stop_reason = "interrupted";
+      return out;
+    }
+  }
+}
+
+}  // namespace pdw

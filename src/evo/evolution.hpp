@@ -1,0 +1,42 @@
+#pragma once
+// The run loop: evaluate, record, select and vary, generation after generation, until a stop rule.
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "core/config.hpp"
+#include "evo/run_directory.hpp"
+
+namespace pdw {
+
+struct EvolveOptions {
+  std::string out_dir;
+  int workers = 1;      ///< threads that simulate (>= 1)
+  bool resume = false;
+};
+
+struct GenerationReport {
+  int generation = 0;
+  int generations = 0;          ///< G
+  EvaluationCounts counts;
+  double wall_time = 0;         ///< this generation (unit: s)
+  double elapsed = 0;           ///< since this process started the run (unit: s)
+  double best_fitness = 0;      ///< of this generation
+  int best_steps = 0;           ///< most steps in this generation
+  double champion_fitness = 0;  ///< best so far
+};
+
+struct EvolveOutcome {
+  bool interrupted = false;     ///< stopped by the stop flag; the run can be resumed
+  bool already_finished = false;
+  std::string stop_reason;      ///< generations, target_fitness, target_steps, wall_time_limit, interrupted
+  RunState state;
+};
+
+/// Runs (or resumes) an evolution. `on_generation` is called after each generation is on disk.
+/// Setting `stop` abandons the generation in progress; the last checkpoint stays valid.
+EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, const std::atomic<bool>& stop,
+                     const std::function<void(const GenerationReport&)>& on_generation = {});
+
+}  // namespace pdw

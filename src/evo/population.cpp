@@ -1,0 +1,78 @@
+#include "evo/population.hpp"
+
+#include <cassert>
+
+#include "evo/operators.hpp"
+#include "evo/random.hpp"
+
+namespace pdw {
+
+std::string_view ToString(Origin o) {
+  switch (o) {
+    case Origin::kInitial: return "initial";
+    case Origin::kSurvivor: return "survivor";
+    case Origin::kOffspring: return "offspring";
+  }
+  return "?";
+}
+
+Population InitialPopulation(const Config& config, std::int64_t& next_id) {
+  Population pop(config.evolution.population);
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    RandomStream rng(config.evolution.seed, 0, Purpose::kInitial, i);
+    pop[i].id = next_id++;
+    pop[i].origin = Origin::kInitial;
+    pop[i].genome = RandomGenome(config, rng);
+  }
+  return pop;
+}
+
+Population NextGeneration(const Population& parents, const Config& config, int generation, std::int64_t& next_id) {
+  const int p = static_cast<int>(parents.size());
+  const int n = p / 2;
+  assert(p % 4 == 0);
+  const std::uint64_t seed = config.evolution.seed;
+  std::vector<double> fitness(p);
+  for (int i = 0; i < p; ++i) fitness[i] = parents[i].result.fitness;
+
+  RandomStream select(seed, generation, Purpose::kSelection);
+  std::vector<int> chosen = StochasticUniversalSampling(fitness, n, select.Uniform());
+
+  Population next;
+  next.reserve(p);
+  for (int idx : chosen) {
+    Individual s = parents[idx];  // keeps genome and result: a survivor is never simulated again
+    s.id = next_id++;
+    s.origin = Origin::kSurvivor;
+    s.parent1 = parents[idx].id;
+    s.parent2 = -1;
+    s.reused = true;
+    next.push_back(std::move(s));
+  }
+
+  // NOTE: SUS returns parents in population order; pairing neighbours of that order would mate an
+  // individual picked twice with itself and make clones. Shuffle first.
+  RandomStream pairing(seed, generation, Purpose::kPairing);
+  Shuffle(chosen, pairing);
+  for (int k = 0; k + 1 < n; k += 2) {
+    const Individual& a = parents[chosen[k]];
+    const Individual& b = parents[chosen[k + 1]];
+    RandomStream rng(seed, generation, Purpose::kVariation, k / 2);
+    Genome ga = a.genome, gb = b.genome;
+    Crossover(ga, gb, config, rng);
+    Mutate(ga, config, rng);
+    Mutate(gb, config, rng);
+    for (Genome* g : {&ga, &gb}) {
+      Individual child;
+      child.id = next_id++;
+      child.origin = Origin::kOffspring;
+      child.parent1 = a.id;
+      child.parent2 = b.id;
+      child.genome = *g;
+      next.push_back(std::move(child));
+    }
+  }
+  return next;
+}
+
+}  // namespace pdw

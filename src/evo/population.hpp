@@ -1,0 +1,39 @@
+#pragma once
+// The individuals of a run and how one generation becomes the next.
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "core/config.hpp"
+#include "core/genome.hpp"
+#include "sim/evaluation.hpp"
+
+namespace pdw {
+
+enum class Origin { kInitial, kSurvivor, kOffspring };
+std::string_view ToString(Origin o);
+
+struct Individual {
+  std::int64_t id = -1;       ///< unique in the run; rows of later generations have larger ids
+  Origin origin = Origin::kInitial;
+  std::int64_t parent1 = -1;  ///< a survivor's own row in the previous generation; an offspring's parents
+  std::int64_t parent2 = -1;
+  Genome genome;
+  Evaluation result;
+  bool evaluated = false;
+  bool reused = false;        ///< the result was copied from an identical genome, not simulated
+};
+
+using Population = std::vector<Individual>;
+
+/// Generation 0: P genomes drawn uniformly within the ranges, ids from `next_id`.
+Population InitialPopulation(const Config& config, std::int64_t& next_id);
+
+/// The paper's step from an evaluated population to the next (unevaluated offspring):
+/// SUS picks P/2 parents, a shuffle pairs them, each pair makes two offspring by per-gene crossover
+/// and mutation, and the next population is the P/2 survivors followed by the P/2 offspring.
+/// `generation` is the number of the generation being made (it seeds its streams).
+Population NextGeneration(const Population& parents, const Config& config, int generation, std::int64_t& next_id);
+
+}  // namespace pdw
