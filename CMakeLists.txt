@@ -32,6 +32,7 @@ elseif(PDW_SANITIZE STREQUAL "thread")
 endif()
 
 add_subdirectory(src)
+add_subdirectory(render)  # pdw::render, and `pdw render` linked into pdw
 add_subdirectory(reports)
 
 if(PDW_BUILD_TESTS)

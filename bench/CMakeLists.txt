@@ -1,6 +1,10 @@
 
 find_package(benchmark REQUIRED)
 
+# Renderer throughput at 720p: render alone and render + encode (docs/benchmarks.md, "## Renderer").
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE pdw::render benchmark::benchmark pdw_options)
+
 # Report build time of a 32 x 1200 run (docs/benchmarks.md, "## Reports").
 add_executable(report_bench report_bench.cpp)
 target_link_libraries(report_bench PRIVATE pdw::reports pdw::reports_synthetic benchmark::benchmark pdw_options)

@@ -1,0 +1,63 @@
+// Renderer throughput at 1280x720: frames per second of rendering alone (scene, multisample
+// resolve, read-back, overlay) and of rendering plus H.264 encoding. Uses the reference walk
+// (render/reference_scene.hpp), so the figures do not move when the simulator is retuned.
+// Run: build/bench/render_bench  (results in docs/benchmarks.md, "## Renderer")
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <string>
+#include <unistd.h>
+
+#include "render/playback.hpp"
+#include "render/reference_scene.hpp"
+#include "render/renderer.hpp"
+
+namespace {
+
+using namespace pdw::render;
+
+RenderSettings Hd(int samples = 4) {
+  RenderSettings s;
+  s.samples = samples;
+  s.width = 1280;
+  s.height = 720;
+  return s;
+}
+
+void BM_RenderFrame720p(benchmark::State& state) {
+  const pdw::Trajectory walk = ReferenceWalk(10.0, 60.0);
+  Renderer renderer(Hd(static_cast<int>(state.range(0))));
+  const CameraRig rig(walk, CameraMode::kTracking);
+  const auto times = FrameTimes(walk, 30);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Image& img = renderer.Frame(walk, rig, times[i++ % times.size()], Overlay{});
+    benchmark::DoNotOptimize(img.rgb.data());
+  }
+  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+// Argument: multisample count (1 = no antialiasing, 4 = what pdw render uses).
+BENCHMARK(BM_RenderFrame720p)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The whole 10-second reference video at 720p and 30 fps (301 frames, plus a 1 s hold), to a
+// temporary file: the figure that the aim "well under 10 s" is about.
+void BM_RenderAndEncodeVideo720p(benchmark::State& state) {
+  const pdw::Trajectory walk = ReferenceWalk(10.0, 60.0);
+  Renderer renderer(Hd());
+  const std::string path = "/tmp/pdw_render_bench_" + std::to_string(::getpid()) + ".mp4";
+  long long frames = 0;
+  for (auto _ : state) {
+    VideoSettings vs;
+    vs.fps = 30;
+    frames += renderer.Video(walk, CameraMode::kTracking, path, vs, Overlay{}, 1.0);
+  }
+  std::remove(path.c_str());
+  state.counters["fps"] = benchmark::Counter(double(frames), benchmark::Counter::kIsRate);
+  state.counters["frames"] = double(frames) / double(state.iterations());
+}
+BENCHMARK(BM_RenderAndEncodeVideo720p)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

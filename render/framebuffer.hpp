@@ -1,0 +1,38 @@
+#pragma once
+// A multisampled off-screen render target and its single-sampled resolve target, in the current
+// GL context. Antialiasing comes from the multisample buffer (llvmpipe supports 4 samples).
+
+#include <cstdint>
+
+#include "render/image.hpp"
+
+namespace pdw::render {
+
+/// Owns the GL framebuffer and renderbuffer objects; needs a current GlContext for its lifetime.
+class Framebuffer {
+ public:
+  /// `samples` is clamped to GL_MAX_SAMPLES; 1 or less means no multisampling.
+  /// Throws std::runtime_error if the framebuffer is incomplete.
+  Framebuffer(int width, int height, int samples);
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+
+  /// Binds the multisampled target for drawing and sets the viewport.
+  void Bind();
+  /// Resolves the samples and reads the pixels into `out` (resized as needed), top row first.
+  /// NOTE: this is the one place where OpenGL's bottom-up rows are flipped.
+  void Read(Image& out);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int samples() const { return samples_; }
+
+ private:
+  void Release();
+  int width_, height_, samples_;
+  unsigned ms_fbo_ = 0, ms_color_ = 0, ms_depth_ = 0;
+  unsigned resolve_fbo_ = 0, resolve_color_ = 0;
+};
+
+}  // namespace pdw::render

@@ -1,0 +1,126 @@
+#include "render/renderer.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+#include "render/framebuffer.hpp"
+#include "render/gl_context.hpp"
+#include "render/playback.hpp"
+#include "render/text_overlay.hpp"
+
+namespace pdw::render {
+
+namespace {
+std::string Format(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+}  // namespace
+
+std::vector<std::string> OverlayLines(const Trajectory& trajectory, double t, const Overlay& overlay) {
+  std::vector<std::string> lines;
+  std::string head = overlay.title;
+  if (!overlay.generation.empty()) head += (head.empty() ? "" : " \u00b7 ") + std::string("generation ") + overlay.generation;
+  if (!head.empty()) lines.push_back(head);
+  const nlohmann::json& r = trajectory.result;
+  if (r.is_object() && r.contains("fitness") && r["fitness"].is_number()) {
+    lines.push_back("fitness " + Format("%.4g", r["fitness"].get<double>()));
+  }
+  const TrajectoryFrame& f = trajectory.frames[FrameIndexAt(trajectory, t)];
+  lines.push_back("steps " + std::to_string(f.steps) + "   t = " + Format("%.2f s", t));
+  const bool at_end = t >= trajectory.frames.back().time - 1e-9;
+  if (at_end && r.is_object() && r.contains("death_reason") && r["death_reason"].is_string()) {
+    lines.push_back("end: " + r["death_reason"].get<std::string>());
+  }
+  return lines;
+}
+
+Renderer::Renderer(const RenderSettings& settings, std::ostream* log)
+    : settings_(settings), context_(CreateOsMesaContext()) {
+  gl_renderer_ = context_->renderer();
+  gl_version_ = context_->version();
+  framebuffer_ = std::make_unique<Framebuffer>(settings.width, settings.height, settings.samples);
+  if (log) {
+    *log << "pdw render: OpenGL " << gl_version_ << " on " << gl_renderer_ << ", " << framebuffer_->samples()
+         << "x multisampling, " << settings.width << "x" << settings.height << "\n";
+  }
+  scene_ = std::make_unique<SceneRenderer>(settings.style);
+  // Text about 1/28 of the picture high: readable at 720p, still legible on a 160x120 thumbnail.
+  font_ = std::make_unique<Font>(std::max(9, settings.height / 28));
+}
+
+Renderer::~Renderer() {
+  // GL objects go before the context that owns them, deleted while it is current.
+  context_->MakeCurrent();
+  scene_.reset();
+  framebuffer_.reset();
+  context_.reset();
+}
+
+void Renderer::DrawOverlay(Image& img, const Trajectory& trajectory, double t, const Overlay& overlay) {
+  if (overlay.enabled) DrawPanel(img, *font_, OverlayLines(trajectory, t, overlay));
+}
+
+const Image& Renderer::Frame(const Trajectory& trajectory, const CameraRig& rig, double t, const Overlay& overlay) {
+  context_->MakeCurrent();
+  framebuffer_->Bind();
+  scene_->Draw(trajectory.slope_deg, trajectory.geoms, {BodyInstance{PosesAt(trajectory, t), 0}}, rig.At(t),
+               settings_.width, settings_.height);
+  framebuffer_->Read(image_);
+  DrawOverlay(image_, trajectory, t, overlay);
+  return image_;
+}
+
+Image Renderer::Filmstrip(const Trajectory& trajectory, int count, const Overlay& overlay) {
+  count = std::max(2, count);
+  const double t0 = trajectory.frames.front().time, span = Duration(trajectory);
+  std::vector<double> times;
+  std::vector<BodyInstance> bodies;
+  for (int i = 0; i < count; ++i) {
+    times.push_back(t0 + span * i / (count - 1));
+    bodies.push_back({PosesAt(trajectory, times.back()), 0.55f * float(count - 1 - i) / float(count - 1)});
+  }
+  context_->MakeCurrent();
+  const Camera cam = FramePath(trajectory, times, double(settings_.width) / settings_.height);
+  framebuffer_->Bind();
+  scene_->Draw(trajectory.slope_deg, trajectory.geoms, bodies, cam, settings_.width, settings_.height);
+  Image out;
+  framebuffer_->Read(out);
+  DrawOverlay(out, trajectory, times.back(), overlay);
+  return out;
+}
+
+Image Renderer::ContactSheet(const Trajectory& trajectory, CameraMode mode, int grid, const Overlay& overlay) {
+  grid = std::max(1, grid);
+  const CameraRig rig(trajectory, mode);
+  const int cw = settings_.width / grid, ch = settings_.height / grid;
+  Image sheet(cw * grid, ch * grid);
+  const double t0 = trajectory.frames.front().time, span = Duration(trajectory);
+  const int cells = grid * grid;
+  Overlay none;
+  none.enabled = false;
+  Font label(std::max(9, ch / 9));
+  for (int i = 0; i < cells; ++i) {
+    const double t = t0 + (cells > 1 ? span * i / (cells - 1) : span);
+    Image cell = Downsample(Frame(trajectory, rig, t, none), grid);
+    DrawPanel(cell, label, {Format("t = %.2f s", t)});
+    Blit(cell, sheet, (i % grid) * cw, (i / grid) * ch);
+  }
+  if (overlay.enabled) DrawPanel(sheet, *font_, OverlayLines(trajectory, t0 + span, overlay));
+  return sheet;
+}
+
+long long Renderer::Video(const Trajectory& trajectory, CameraMode mode, const std::string& path,
+                          VideoSettings settings, const Overlay& overlay, double hold) {
+  settings.width = settings_.width;
+  settings.height = settings_.height;
+  Mp4Encoder encoder(path, settings);
+  const CameraRig rig(trajectory, mode);
+  for (double t : FrameTimes(trajectory, settings.fps, hold)) encoder.Add(Frame(trajectory, rig, t, overlay));
+  encoder.Finish();
+  return encoder.frames();
+}
+
+}  // namespace pdw::render

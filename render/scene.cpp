@@ -1,0 +1,300 @@
+#include "render/scene.hpp"
+
+#include <GL/gl.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace pdw::render {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+enum List : unsigned { kSphere, kCylinder, kCube, kIncline, kListCount };
+
+// The incline patch: kPatchX tiles either side of the origin in x and kPatchY in y; it is moved in
+// steps of two tiles to follow the camera, so the checker pattern stays fixed on the slope.
+constexpr int kPatchX = 80, kPatchY = 40;
+
+// Light: fixed in the display frame, from above, slightly uphill and from the viewer's side.
+const Eigen::Vector3d kLightFrom = Eigen::Vector3d(-0.35, -0.55, 1.0).normalized();
+
+void UnitSphere() {
+  constexpr int stacks = 12, slices = 20;
+  for (int i = 0; i < stacks; ++i) {
+    const double a0 = kPi * i / stacks - kPi / 2, a1 = kPi * (i + 1) / stacks - kPi / 2;
+    glBegin(GL_QUAD_STRIP);
+    for (int j = 0; j <= slices; ++j) {
+      const double b = 2 * kPi * j / slices;
+      for (double a : {a1, a0}) {
+        const double x = std::cos(a) * std::cos(b), y = std::cos(a) * std::sin(b), z = std::sin(a);
+        glNormal3d(x, y, z);
+        glVertex3d(x, y, z);
+      }
+    }
+    glEnd();
+  }
+}
+
+// Radius 1, axis z, from z = -0.5 to 0.5 (a capsule's axis is its local z).
+void UnitCylinder() {
+  constexpr int slices = 20;
+  glBegin(GL_QUAD_STRIP);
+  for (int j = 0; j <= slices; ++j) {
+    const double b = 2 * kPi * j / slices;
+    glNormal3d(std::cos(b), std::sin(b), 0);
+    glVertex3d(std::cos(b), std::sin(b), 0.5);
+    glVertex3d(std::cos(b), std::sin(b), -0.5);
+  }
+  glEnd();
+}
+
+void UnitCube() {
+  static const int faces[6][4][3] = {
+      {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}, {1, -1, 1}},     {{-1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}, {-1, 1, -1}},
+      {{-1, 1, -1}, {-1, 1, 1}, {1, 1, 1}, {1, 1, -1}},     {{-1, -1, -1}, {1, -1, -1}, {1, -1, 1}, {-1, -1, 1}},
+      {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}},     {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {1, -1, -1}}};
+  static const int normals[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  glBegin(GL_QUADS);
+  for (int f = 0; f < 6; ++f) {
+    glNormal3i(normals[f][0], normals[f][1], normals[f][2]);
+    for (const auto& v : faces[f]) glVertex3d(0.5 * v[0], 0.5 * v[1], 0.5 * v[2]);
+  }
+  glEnd();
+}
+
+// One large quad with a repeating checker texture: two triangles rasterise far faster on llvmpipe
+// than thousands of tiles, and the mipmaps keep the distant checker from shimmering.
+constexpr int kCheckerTexels = 64;  // per texture edge; the texture holds 2 x 2 tiles
+
+void Incline(const SceneStyle& s) {
+  const double half_x = kPatchX * s.tile, half_y = kPatchY * s.tile;
+  const double repeats_x = half_x / s.tile, repeats_y = half_y / s.tile;  // texture coordinate = tiles / 2
+  glColor3f(1, 1, 1);
+  glNormal3d(0, 0, 1);
+  glBegin(GL_QUADS);
+  glTexCoord2d(-repeats_x / 2, -repeats_y / 2);
+  glVertex3d(-half_x, -half_y, 0);
+  glTexCoord2d(repeats_x / 2, -repeats_y / 2);
+  glVertex3d(half_x, -half_y, 0);
+  glTexCoord2d(repeats_x / 2, repeats_y / 2);
+  glVertex3d(half_x, half_y, 0);
+  glTexCoord2d(-repeats_x / 2, repeats_y / 2);
+  glVertex3d(-half_x, half_y, 0);
+  glEnd();
+}
+
+unsigned CheckerTexture(const SceneStyle& s) {
+  std::vector<unsigned char> texels(kCheckerTexels * kCheckerTexels * 3);
+  for (int y = 0; y < kCheckerTexels; ++y) {
+    for (int x = 0; x < kCheckerTexels; ++x) {
+      const bool light = (x < kCheckerTexels / 2) == (y < kCheckerTexels / 2);
+      const Rgb& c = light ? s.tile_light : s.tile_dark;
+      for (int k = 0; k < 3; ++k) texels[(y * kCheckerTexels + x) * 3 + k] = static_cast<unsigned char>(c[k] * 255 + 0.5f);
+    }
+  }
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, kCheckerTexels, kCheckerTexels, 0, GL_RGB, GL_UNSIGNED_BYTE, texels.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return tex;
+}
+
+void MultMatrix(const Eigen::Matrix4d& m) { glMultMatrixd(m.data()); }
+
+Eigen::Matrix4d Transform(const Eigen::Vector3d& t, const Eigen::Quaterniond& q) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<3, 3>(0, 0) = q.normalized().toRotationMatrix();
+  m.block<3, 1>(0, 3) = t;
+  return m;
+}
+
+Rgb Faded(const Rgb& c, float fade) {
+  return {c[0] + (1 - c[0]) * fade, c[1] + (1 - c[1]) * fade, c[2] + (1 - c[2]) * fade};
+}
+
+}  // namespace
+
+SceneRenderer::SceneRenderer(SceneStyle style) : style_(style) {
+  lists_ = glGenLists(kListCount);
+  glNewList(lists_ + kSphere, GL_COMPILE);
+  UnitSphere();
+  glEndList();
+  glNewList(lists_ + kCylinder, GL_COMPILE);
+  UnitCylinder();
+  glEndList();
+  glNewList(lists_ + kCube, GL_COMPILE);
+  UnitCube();
+  glEndList();
+  checker_ = CheckerTexture(style_);
+  glNewList(lists_ + kIncline, GL_COMPILE);
+  Incline(style_);
+  glEndList();
+}
+
+SceneRenderer::~SceneRenderer() {
+  glDeleteLists(lists_, kListCount);
+  glDeleteTextures(1, &checker_);
+}
+
+void SceneRenderer::DrawBodies(const std::vector<GeomInfo>& geoms, const std::vector<BodyInstance>& bodies,
+                               bool shadow) const {
+  for (const BodyInstance& body : bodies) {
+    for (const GeomInfo& g : geoms) {
+      const auto part = static_cast<std::size_t>(g.part);
+      if (part >= body.poses.size()) continue;
+      const Pose& pose = body.poses[part];
+      if (!shadow) {
+        const Rgb& base = g.side == Side::kLeft ? style_.left : g.side == Side::kRight ? style_.right : style_.centre;
+        // Feet and arms a shade darker than the legs of their side, so the parts read apart.
+        const float k = (g.role == GeomRole::kFoot || g.role == GeomRole::kArm) ? 0.75f : 1.0f;
+        const Rgb c = Faded({base[0] * k, base[1] * k, base[2] * k}, body.fade);
+        glColor3f(c[0], c[1], c[2]);
+      }
+      glPushMatrix();
+      MultMatrix(Transform(pose.position, pose.rotation) * Transform(g.offset, g.rotation));
+      switch (g.shape) {
+        case GeomInfo::Shape::kBox:
+          glScaled(g.size.x(), g.size.y(), g.size.z());
+          glCallList(lists_ + kCube);
+          break;
+        case GeomInfo::Shape::kSphere:
+          glScaled(g.size.x(), g.size.x(), g.size.x());
+          glCallList(lists_ + kSphere);
+          break;
+        case GeomInfo::Shape::kCapsule: {
+          const double r = g.size.x(), len = g.size.y();
+          for (double end : {-0.5, 0.5}) {
+            glPushMatrix();
+            glTranslated(0, 0, end * len);
+            glScaled(r, r, r);
+            glCallList(lists_ + kSphere);
+            glPopMatrix();
+          }
+          glScaled(r, r, len);
+          glCallList(lists_ + kCylinder);
+          break;
+        }
+      }
+      glPopMatrix();
+    }
+  }
+}
+
+void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, const std::vector<BodyInstance>& bodies,
+                         const Camera& camera, int width, int height) const {
+  glViewport(0, 0, width, height);
+  glClearColor(style_.sky_horizon[0], style_.sky_horizon[1], style_.sky_horizon[2], 1);
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+
+  // Sky: a vertical gradient behind everything, in normalised device coordinates.
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_FOG);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glBegin(GL_QUADS);
+  glColor3f(style_.sky_horizon[0], style_.sky_horizon[1], style_.sky_horizon[2]);
+  glVertex2d(-1, -1);
+  glVertex2d(1, -1);
+  glColor3f(style_.sky_top[0], style_.sky_top[1], style_.sky_top[2]);
+  glVertex2d(1, 1);
+  glVertex2d(-1, 1);
+  glEnd();
+
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixd(camera.Projection(double(width) / height).data());
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixd(camera.View().data());
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glEnable(GL_NORMALIZE);
+  glShadeModel(GL_SMOOTH);
+
+  // Lighting, fixed in the display frame (set after the view matrix).
+  const GLfloat light_pos[] = {float(kLightFrom.x()), float(kLightFrom.y()), float(kLightFrom.z()), 0};
+  const GLfloat diffuse[] = {0.78f, 0.78f, 0.75f, 1}, ambient[] = {0.34f, 0.35f, 0.38f, 1};
+  const GLfloat specular[] = {0.35f, 0.35f, 0.35f, 1}, none[] = {0, 0, 0, 1};
+  glLightfv(GL_LIGHT0, GL_POSITION, light_pos);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, specular);
+  glLightfv(GL_LIGHT0, GL_AMBIENT, none);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+
+  if (style_.fog) {
+    const GLfloat fog[] = {style_.sky_horizon[0], style_.sky_horizon[1], style_.sky_horizon[2], 1};
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogfv(GL_FOG_COLOR, fog);
+    glFogf(GL_FOG_START, 10.0f);
+    glFogf(GL_FOG_END, 28.0f);
+    glEnable(GL_FOG);
+  }
+
+  // Everything below is drawn in the slope frame.
+  const Eigen::Matrix3d to_display = SlopeToDisplay(slope_deg);
+  Eigen::Matrix4d slope = Eigen::Matrix4d::Identity();
+  slope.block<3, 3>(0, 0) = to_display;
+  MultMatrix(slope);
+
+  // The incline, moved in whole checker periods to stay under the camera's target.
+  const Eigen::Vector3d target = to_display.transpose() * camera.target;
+  const double period = 2 * style_.tile;
+  glEnable(GL_LIGHTING);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, none);
+  glPushMatrix();
+  glTranslated(std::round(target.x() / period) * period, std::round(target.y() / period) * period, 0);
+  glBindTexture(GL_TEXTURE_2D, checker_);
+  glEnable(GL_TEXTURE_2D);
+  glCallList(lists_ + kIncline);
+  glDisable(GL_TEXTURE_2D);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glPopMatrix();
+
+  // Shadows: each body flattened onto the incline along the light, lifted 2 mm against z-fighting;
+  // the stencil lets each pixel darken once however many parts overlap.
+  const Eigen::Vector3d d = -(to_display.transpose() * kLightFrom);
+  Eigen::Matrix4d flatten = Eigen::Matrix4d::Identity();
+  flatten(0, 2) = -d.x() / d.z();
+  flatten(1, 2) = -d.y() / d.z();
+  flatten(2, 2) = 0;
+  flatten(2, 3) = 0.002;
+  glDisable(GL_LIGHTING);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_EQUAL, 0, 0xff);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+  glDepthMask(GL_FALSE);
+  glColor4f(0, 0, 0, style_.shadow_alpha);
+  glPushMatrix();
+  MultMatrix(flatten);
+  DrawBodies(geoms, bodies, /*shadow=*/true);
+  glPopMatrix();
+  glDepthMask(GL_TRUE);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_BLEND);
+
+  // The bodies.
+  glEnable(GL_LIGHTING);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 40.0f);
+  DrawBodies(geoms, bodies, /*shadow=*/false);
+  glDisable(GL_FOG);
+}
+
+}  // namespace pdw::render

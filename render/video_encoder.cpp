@@ -1,0 +1,149 @@
+#include "render/video_encoder.hpp"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/imgutils.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+#include <unistd.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace pdw::render {
+
+namespace {
+std::string AvError(int code) {
+  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, buf, sizeof buf);
+  return buf;
+}
+void Check(int code, const char* what) {
+  if (code < 0) throw std::runtime_error(std::string("FFmpeg: ") + what + ": " + AvError(code));
+}
+}  // namespace
+
+// Every FFmpeg object, released in reverse order of creation.
+struct Mp4Encoder::Av {
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  SwsContext* sws = nullptr;
+  bool io_open = false;
+  ~Av() {
+    sws_freeContext(sws);
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    avcodec_free_context(&codec);
+    if (format) {
+      if (io_open) avio_closep(&format->pb);
+      avformat_free_context(format);
+    }
+  }
+};
+
+Mp4Encoder::Mp4Encoder(const std::string& path, const VideoSettings& settings)
+    : av_(std::make_unique<Av>()), path_(path), tmp_(path + ".tmp." + std::to_string(::getpid()) + ".mp4"),
+      settings_(settings) {
+  if (settings.width <= 0 || settings.height <= 0 || settings.width % 2 || settings.height % 2) {
+    throw std::invalid_argument("video width and height must be positive and even (yuv420p), got " +
+                                std::to_string(settings.width) + "x" + std::to_string(settings.height));
+  }
+  if (settings.fps < 1 || settings.fps > 240) throw std::invalid_argument("video fps must be in [1, 240]");
+  // x264 and the muxer chat on stderr at the default level; pdw reports failures itself.
+  av_log_set_level(AV_LOG_ERROR);
+  const AVCodec* h264 = avcodec_find_encoder_by_name("libx264");
+  if (!h264) throw std::runtime_error("FFmpeg: the libx264 encoder is not available (Debian: libavcodec59 with libx264)");
+
+  Check(avformat_alloc_output_context2(&av_->format, nullptr, "mp4", tmp_.c_str()), "mp4 muxer");
+  av_->stream = avformat_new_stream(av_->format, nullptr);
+  av_->codec = avcodec_alloc_context3(h264);
+  if (!av_->stream || !av_->codec) throw std::runtime_error("FFmpeg: out of memory");
+  AVCodecContext* c = av_->codec;
+  c->width = settings.width;
+  c->height = settings.height;
+  c->pix_fmt = AV_PIX_FMT_YUV420P;
+  c->time_base = AVRational{1, settings.fps};
+  c->framerate = AVRational{settings.fps, 1};
+  c->gop_size = settings.fps * 2;
+  if (av_->format->oformat->flags & AVFMT_GLOBALHEADER) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  av_opt_set(c->priv_data, "preset", settings.preset.c_str(), 0);
+  av_opt_set(c->priv_data, "crf", std::to_string(settings.crf).c_str(), 0);
+  Check(avcodec_open2(c, h264, nullptr), "open libx264");
+  Check(avcodec_parameters_from_context(av_->stream->codecpar, c), "stream parameters");
+  av_->stream->time_base = c->time_base;
+  av_->stream->avg_frame_rate = c->framerate;
+
+  Check(avio_open(&av_->format->pb, tmp_.c_str(), AVIO_FLAG_WRITE), ("create " + tmp_).c_str());
+  av_->io_open = true;
+  AVDictionary* options = nullptr;
+  av_dict_set(&options, "movflags", "+faststart", 0);
+  const int header = avformat_write_header(av_->format, &options);
+  av_dict_free(&options);
+  Check(header, "write header");
+
+  av_->frame = av_frame_alloc();
+  av_->packet = av_packet_alloc();
+  if (!av_->frame || !av_->packet) throw std::runtime_error("FFmpeg: out of memory");
+  av_->frame->format = c->pix_fmt;
+  av_->frame->width = c->width;
+  av_->frame->height = c->height;
+  Check(av_frame_get_buffer(av_->frame, 0), "frame buffer");
+  // RGB (full range) to BT.601 limited-range YUV, the default every player assumes.
+  av_->sws = sws_getContext(c->width, c->height, AV_PIX_FMT_RGB24, c->width, c->height, AV_PIX_FMT_YUV420P,
+                            SWS_BILINEAR, nullptr, nullptr, nullptr);
+  if (!av_->sws) throw std::runtime_error("FFmpeg: cannot create the RGB to YUV converter");
+}
+
+Mp4Encoder::~Mp4Encoder() {
+  if (!finished_) {
+    av_.reset();
+    std::remove(tmp_.c_str());
+  }
+}
+
+void Mp4Encoder::Add(const Image& image) {
+  if (finished_) throw std::logic_error("Mp4Encoder::Add after Finish");
+  if (image.width != settings_.width || image.height != settings_.height) {
+    throw std::invalid_argument("frame size differs from the video size");
+  }
+  Check(av_frame_make_writable(av_->frame), "frame writable");
+  const uint8_t* src[1] = {image.rgb.data()};
+  const int stride[1] = {image.width * 3};
+  sws_scale(av_->sws, src, stride, 0, image.height, av_->frame->data, av_->frame->linesize);
+  av_->frame->pts = frames_++;
+  Check(avcodec_send_frame(av_->codec, av_->frame), "encode");
+  Drain(false);
+}
+
+void Mp4Encoder::Drain(bool flush) {
+  for (;;) {
+    const int r = avcodec_receive_packet(av_->codec, av_->packet);
+    if (r == AVERROR(EAGAIN) && !flush) return;
+    if (r == AVERROR_EOF) return;
+    Check(r, "receive packet");
+    // Each frame lasts one tick of 1/fps; the muxer's stream time base may differ.
+    av_->packet->duration = 1;
+    av_packet_rescale_ts(av_->packet, av_->codec->time_base, av_->stream->time_base);
+    av_->packet->stream_index = av_->stream->index;
+    Check(av_interleaved_write_frame(av_->format, av_->packet), "write packet");
+  }
+}
+
+void Mp4Encoder::Finish() {
+  if (finished_) return;
+  Check(avcodec_send_frame(av_->codec, nullptr), "flush");
+  Drain(true);
+  Check(av_write_trailer(av_->format), "write trailer (fast start)");
+  av_->io_open = false;
+  Check(avio_closep(&av_->format->pb), "close");
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) throw std::runtime_error("cannot rename into " + path_);
+  finished_ = true;
+  av_.reset();
+}
+
+}  // namespace pdw::render

@@ -1,0 +1,51 @@
+#pragma once
+// MP4 video through FFmpeg's libraries: H.264 (libx264), yuv420p, constant-quality (CRF), timestamps
+// in frames of 1/fps, and "fast start" (the index at the front, so browsers can play it while it
+// downloads). The file is written under a temporary name and renamed into place by Finish(), so a
+// failure never leaves a half-written video under the output name.
+
+#include <memory>
+#include <string>
+
+#include "render/image.hpp"
+
+namespace pdw::render {
+
+struct VideoSettings {
+  int width = 1280;         ///< must be even (yuv420p halves the chroma planes) (unit: px)
+  int height = 720;         ///< must be even (unit: px)
+  int fps = 30;             ///< frames per second of video (range [1, 240])
+  int crf = 20;             ///< x264 constant rate factor: 0 lossless .. 51 worst; 18-23 is visually good
+  std::string preset = "veryfast";  ///< x264 speed preset
+};
+
+/// Owns the FFmpeg muxer, encoder and scaler. Call Add() for each frame, then Finish(); the
+/// destructor only cleans up (and removes the temporary if Finish() was never reached).
+/// Not thread-safe; x264 itself uses several threads.
+class Mp4Encoder {
+ public:
+  /// Opens the encoder. Throws std::invalid_argument for odd or non-positive dimensions or a bad
+  /// fps, std::runtime_error if libx264 is missing or the file cannot be created.
+  Mp4Encoder(const std::string& path, const VideoSettings& settings);
+  ~Mp4Encoder();
+  Mp4Encoder(const Mp4Encoder&) = delete;
+  Mp4Encoder& operator=(const Mp4Encoder&) = delete;
+
+  /// Encodes one frame (its size must match the settings); it lasts 1/fps.
+  void Add(const Image& frame);
+  /// Flushes the encoder, writes the index and renames the file into place. Throws on failure.
+  void Finish();
+
+  long long frames() const { return frames_; }
+
+ private:
+  struct Av;
+  void Drain(bool flush);
+  std::unique_ptr<Av> av_;
+  std::string path_, tmp_;
+  VideoSettings settings_;
+  long long frames_ = 0;
+  bool finished_ = false;
+};
+
+}  // namespace pdw::render

@@ -1,0 +1,243 @@
+// pdw render: pictures and videos of one body's life, from a trajectory file, a genome and config,
+// or a run directory (its champion or the best of a generation, replayed from the run's own config).
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "core/config.hpp"
+#include "core/genes.hpp"
+#include "core/genome.hpp"
+#include "core/input_error.hpp"
+#include "render/png_io.hpp"
+#include "render/renderer.hpp"
+#include "sim/simulation.hpp"
+#include "sim/trajectory.hpp"
+#include "sim/walker_spec.hpp"
+
+namespace pdw::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RenderOptions {
+  std::string trajectory, genome, config, run, out, camera = "tracking", title;
+  bool champion = false, filmstrip = false, contact_sheet = false;
+  int generation = -1, width = 1280, height = 720, fps = 30, crf = 20, poses = 8;
+  double time = std::numeric_limits<double>::quiet_NaN();
+  double hold = 1.0;
+};
+
+// Splits one CSV line; fields may be double-quoted (with "" for a quote).
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else if (c != '\r') {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+double ParseNumber(const std::string& text, const std::string& file, int line, const std::string& key) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  ThrowInputError(file, line, key, "not a number: '" + text + "'");
+}
+
+/// The genome with the highest fitness in `generation` of a run's individuals.csv.
+Genome BestOfGeneration(const std::string& csv, int generation, const Config& config) {
+  std::ifstream in(csv);
+  if (!in) ThrowInputError(csv, 0, "", "missing: a run directory holds individuals.csv (is the run complete?)");
+  std::string line;
+  if (!std::getline(in, line)) ThrowInputError(csv, 1, "", "empty file; expected a header row");
+  const std::vector<std::string> header = SplitCsv(line);
+  auto column = [&](const std::string& name) -> int {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return int(i);
+    }
+    return -1;
+  };
+  const int gen_col = column("generation"), fit_col = column("fitness");
+  if (gen_col < 0 || fit_col < 0) ThrowInputError(csv, 1, "", "the header lacks the 'generation' or 'fitness' column");
+  std::vector<std::pair<Gene, int>> gene_cols;
+  for (std::size_t g = 0; g < kGeneCount; ++g) {
+    const int c = column(std::string(kGenes[g].name));
+    if (c >= 0) gene_cols.emplace_back(static_cast<Gene>(g), c);
+  }
+  double best = -std::numeric_limits<double>::infinity();
+  nlohmann::json best_genes;
+  int best_line = 0, n = 1, lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty()) continue;
+    const std::vector<std::string> row = SplitCsv(line);
+    if (row.size() != header.size()) {
+      ThrowInputError(csv, n, "", std::to_string(row.size()) + " fields, the header has " + std::to_string(header.size()));
+    }
+    const int gen = static_cast<int>(ParseNumber(row[gen_col], csv, n, "generation"));
+    lo = std::min(lo, gen);
+    hi = std::max(hi, gen);
+    if (gen != generation) continue;
+    const double fitness = ParseNumber(row[fit_col], csv, n, "fitness");
+    if (!(fitness > best) && !best_genes.is_null()) continue;
+    best = fitness;
+    best_line = n;
+    best_genes = nlohmann::json::object();
+    for (const auto& [gene, c] : gene_cols) best_genes[std::string(Info(gene).name)] = ParseNumber(row[c], csv, n, std::string(Info(gene).name));
+  }
+  if (best_genes.is_null()) {
+    const std::string range = lo <= hi ? " (the run has generations " + std::to_string(lo) + " to " + std::to_string(hi) + ")" : " (no rows)";
+    ThrowInputError(csv, 0, "--generation", "no individual in generation " + std::to_string(generation) + range);
+  }
+  return GenomeFromJson({{"genes", best_genes}}, config, csv + ":" + std::to_string(best_line));
+}
+
+Trajectory SimulateToTrajectory(const Genome& genome, const Config& config, const std::string& source) {
+  std::stringstream stream;
+  TrajectoryWriter writer(stream, config.simulation.record_fps);
+  Simulate(MakeWalkerSpec(genome, config), config, &writer);
+  return ReadTrajectory(stream, source);
+}
+
+void Validate(const RenderOptions& o, bool video) {
+  const int sources = !o.trajectory.empty() + (!o.genome.empty() || !o.config.empty()) + !o.run.empty();
+  if (sources != 1) ThrowInputError("", 0, "render", "give exactly one of --trajectory, --genome with --config, or --run");
+  if (o.genome.empty() != o.config.empty()) ThrowInputError("", 0, o.genome.empty() ? "--genome" : "--config", "--genome and --config go together");
+  if ((o.champion || o.generation >= 0) && o.run.empty()) ThrowInputError("", 0, o.champion ? "--champion" : "--generation", "needs --run");
+  if (o.champion && o.generation >= 0) ThrowInputError("", 0, "--generation", "give --champion or --generation, not both");
+  if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320) {
+    ThrowInputError("", 0, "--width/--height", "picture size must be in [16, 7680] x [16, 4320] px");
+  }
+  if (video && (o.width % 2 || o.height % 2)) {
+    ThrowInputError("", 0, "--width/--height", "an mp4 needs even dimensions (yuv420p), got " + std::to_string(o.width) + "x" + std::to_string(o.height));
+  }
+  if (o.fps < 1 || o.fps > 240) ThrowInputError("", 0, "--fps", "must be in [1, 240]");
+  if (o.crf < 0 || o.crf > 51) ThrowInputError("", 0, "--crf", "must be in [0, 51]");
+  if (video && (o.filmstrip || o.contact_sheet)) ThrowInputError("", 0, o.filmstrip ? "--filmstrip" : "--contact-sheet", "makes a picture: use --out FILE.png");
+  if (o.filmstrip && o.contact_sheet) ThrowInputError("", 0, "--filmstrip", "give --filmstrip or --contact-sheet, not both");
+  const fs::path parent = fs::path(o.out).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent)) ThrowInputError(o.out, 0, "--out", "the directory " + parent.string() + " does not exist");
+}
+
+int Run(const RenderOptions& o) {
+  const std::string ext = fs::path(o.out).extension().string();
+  if (ext != ".mp4" && ext != ".png") ThrowInputError(o.out, 0, "--out", "must end in .mp4 (video) or .png (picture)");
+  const bool video = ext == ".mp4";
+  Validate(o, video);
+  const render::CameraMode camera = render::ParseCameraMode(o.camera);
+
+  render::Overlay overlay;
+  Trajectory trajectory;
+  if (!o.trajectory.empty()) {
+    trajectory = ReadTrajectory(o.trajectory);
+    overlay.title = fs::path(o.trajectory).stem().string();
+  } else if (!o.genome.empty()) {
+    const Config config = LoadConfig(o.config);
+    trajectory = SimulateToTrajectory(LoadGenome(o.genome, config), config, o.genome);
+    overlay.title = fs::path(o.genome).stem().string();
+  } else {
+    const fs::path dir(o.run);
+    if (!fs::is_directory(dir)) ThrowInputError(o.run, 0, "--run", "not a run directory (it does not exist)");
+    const std::string config_path = (dir / "config.yaml").string();
+    if (!fs::exists(config_path)) ThrowInputError(config_path, 0, "--run", "missing: a run directory holds config.yaml");
+    // Replay from the run's own config, so the body lives the life it was scored on.
+    const Config config = LoadConfig(config_path);
+    if (o.generation >= 0) {
+      trajectory = SimulateToTrajectory(BestOfGeneration((dir / "individuals.csv").string(), o.generation, config), config,
+                                        (dir / "individuals.csv").string());
+      overlay.generation = std::to_string(o.generation);
+    } else {
+      const std::string champion = (dir / "champion.json").string();
+      if (!fs::exists(champion)) ThrowInputError(champion, 0, "--champion", "missing: the run has no champion yet");
+      trajectory = SimulateToTrajectory(LoadGenome(champion, config), config, champion);
+      overlay.generation = "champion";
+    }
+    overlay.title = fs::absolute(dir).lexically_normal().filename().string();
+    if (overlay.title.empty()) overlay.title = fs::absolute(dir).lexically_normal().parent_path().filename().string();
+  }
+  if (!o.title.empty()) overlay.title = o.title;
+
+  render::RenderSettings settings;
+  settings.width = o.width;
+  settings.height = o.height;
+  render::Renderer renderer(settings, &std::cerr);
+  if (video) {
+    render::VideoSettings vs;
+    vs.fps = o.fps;
+    vs.crf = o.crf;
+    const long long frames = renderer.Video(trajectory, camera, o.out, vs, overlay, o.hold);
+    std::cerr << "pdw render: " << o.out << ": " << frames << " frames at " << o.fps << " fps\n";
+    return 0;
+  }
+  render::Image picture;
+  if (o.filmstrip) {
+    picture = renderer.Filmstrip(trajectory, o.poses, overlay);
+  } else if (o.contact_sheet) {
+    picture = renderer.ContactSheet(trajectory, camera, 4, overlay);
+  } else {
+    const double t = std::isnan(o.time) ? trajectory.frames.back().time : o.time;
+    if (t < trajectory.frames.front().time || t > trajectory.frames.back().time) {
+      ThrowInputError("", 0, "--time", "outside the life, which spans [" + std::to_string(trajectory.frames.front().time) +
+                                           ", " + std::to_string(trajectory.frames.back().time) + "] s");
+    }
+    picture = renderer.Frame(trajectory, render::CameraRig(trajectory, camera), t, overlay);
+  }
+  render::WritePng(o.out, picture);
+  std::cerr << "pdw render: " << o.out << ": " << picture.width << "x" << picture.height << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void AddRenderCommand(CLI::App& app, Action& action) {
+  auto opt = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a body's life to a video (.mp4) or a picture (.png), headless");
+  cmd->add_option("--trajectory", opt->trajectory, "A trajectory file written by pdw simulate --trajectory");
+  cmd->add_option("--genome", opt->genome, "A genome file to simulate (with --config)");
+  cmd->add_option("--config", opt->config, "The config to simulate --genome with");
+  cmd->add_option("--run", opt->run, "A run directory: replays its champion (default) or --generation G");
+  cmd->add_flag("--champion", opt->champion, "With --run: the run's champion (champion.json)");
+  cmd->add_option("--generation", opt->generation, "With --run: the fittest individual of generation G");
+  cmd->add_option("--out", opt->out, "Output file: .mp4 for a video, .png for a picture")->required();
+  cmd->add_option("--width", opt->width, "Width in pixels (even for .mp4)")->capture_default_str();
+  cmd->add_option("--height", opt->height, "Height in pixels (even for .mp4)")->capture_default_str();
+  cmd->add_option("--fps", opt->fps, "Video frames per simulated second")->capture_default_str();
+  cmd->add_option("--crf", opt->crf, "H.264 quality: 0 lossless .. 51 worst")->capture_default_str();
+  cmd->add_option("--camera", opt->camera, "tracking, side, front or three-quarter")->capture_default_str();
+  cmd->add_option("--time", opt->time, "With a .png: the simulated time to show (default: the end) (unit: s)");
+  cmd->add_option("--hold", opt->hold, "Seconds of video that hold the last frame")->capture_default_str();
+  cmd->add_flag("--filmstrip", opt->filmstrip, "With a .png: several poses of the gait on one picture");
+  cmd->add_option("--poses", opt->poses, "Poses on a filmstrip")->capture_default_str();
+  cmd->add_flag("--contact-sheet", opt->contact_sheet, "With a .png: a 4x4 sheet of frames");
+  cmd->add_option("--title", opt->title, "Overlay title (default: the run, genome or trajectory name)");
+  cmd->callback([opt, &action] { action = [opt] { return Run(*opt); }; });
+}
+
+}  // namespace pdw::cli

@@ -1,0 +1,133 @@
+// `pdw render` as a user runs it: exit codes, one-line messages, and nothing left under the output
+// name after bad input. (It lives beside the renderer's tests rather than in tests/cli/ because it
+// needs render_tests' fixtures; it tests src/cli/render_command.cpp.)
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/genes.hpp"
+#include "render/png_io.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code;
+  std::string out;
+};
+
+CliRun Pdw(const std::string& args) {
+  const std::string cmd = std::string(PDW_BINARY) + " render " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+const std::string kSrc = PDW_SOURCE_DIR;
+const std::string kGenome = kSrc + "/configs/genomes/reference.json";
+
+class RenderCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("pdw_render_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    // A short life keeps the in-process simulation fast.
+    Write("short.yaml", "world: {slope_deg: 10}\nsimulation: {max_time: 0.4}\n");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  // Expects exit 2, one line containing `message`, and no file under the output name.
+  void ExpectInputError(const std::string& args, const std::string& out, const std::string& message) {
+    const CliRun r = Pdw(args + " --out " + out);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_FALSE(fs::exists(out));
+    for (const auto& e : fs::directory_iterator(dir_)) EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+  }
+  fs::path dir_;
+};
+
+TEST_F(RenderCommand, GenomeAndConfigGiveAPicture) {
+  const CliRun r = Pdw("--genome " + kGenome + " --config " + Path("short.yaml") + " --width 64 --height 48 --out " + Path("a.png"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("llvmpipe"), std::string::npos) << "the GL renderer is logged: " << r.out;
+  const pdw::render::Image img = pdw::render::ReadPng(Path("a.png"));
+  EXPECT_EQ(img.width, 64);
+  EXPECT_EQ(img.height, 48);
+}
+
+TEST_F(RenderCommand, RunReplaysTheBestOfAGeneration) {
+  Write("run/config.yaml", "world: {slope_deg: 10}\nsimulation: {max_time: 0.4}\n");
+  // individuals.csv from the reference genome's genes, twice in generation 3 with different fitness.
+  std::ifstream g(kGenome);
+  const std::string genome_text((std::istreambuf_iterator<char>(g)), std::istreambuf_iterator<char>());
+  std::string header = "generation,id", row;
+  for (const auto& gene : pdw::kGenes) {
+    if (!gene.table_one) continue;
+    header += "," + std::string(gene.name);
+    const auto at = genome_text.find("\"" + std::string(gene.name) + "\":");
+    row += "," + genome_text.substr(at + gene.name.size() + 3, genome_text.find_first_of(",}\n", at + gene.name.size() + 3) - (at + gene.name.size() + 3));
+  }
+  Write("run/individuals.csv", header + ",fitness\n3,0" + row + ",0.5\n3,1" + row + ",0.9\n");
+  const CliRun r = Pdw("--run " + Path("run") + " --generation 3 --width 64 --height 48 --out " + Path("g.png"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(Path("g.png")));
+  ExpectInputError("--run " + Path("run") + " --generation 9", Path("g9.png"), "no individual in generation 9 (the run has generations 3 to 3)");
+  ExpectInputError("--run " + Path("run") + " --champion", Path("c.png"), "champion.json: missing");
+}
+
+TEST_F(RenderCommand, MissingRunIsAnInputError) {
+  ExpectInputError("--run " + Path("nowhere"), Path("x.mp4"), "not a run directory");
+}
+
+TEST_F(RenderCommand, RunWithoutConfigIsAnInputError) {
+  fs::create_directories(dir_ / "empty_run");
+  ExpectInputError("--run " + Path("empty_run"), Path("x.mp4"), "config.yaml: --run: missing");
+}
+
+TEST_F(RenderCommand, CorruptTrajectoryIsAnInputError) {
+  const std::string t = Write("bad.jsonl", "{\"format\":\"pdw-trajectory\",\"version\":1,\n");
+  ExpectInputError("--trajectory " + t, Path("x.mp4"), "malformed trajectory");
+}
+
+TEST_F(RenderCommand, OddVideoDimensionsAreAnInputError) {
+  ExpectInputError("--genome " + kGenome + " --config " + Path("short.yaml") + " --width 321 --height 240", Path("x.mp4"),
+                   "an mp4 needs even dimensions");
+}
+
+TEST_F(RenderCommand, UnknownCameraIsAnInputError) {
+  ExpectInputError("--genome " + kGenome + " --config " + Path("short.yaml") + " --camera drone", Path("x.png"),
+                   "unknown camera 'drone'");
+}
+
+TEST_F(RenderCommand, UnknownOutputTypeIsAnInputError) {
+  ExpectInputError("--genome " + kGenome + " --config " + Path("short.yaml"), Path("x.gif"), "must end in .mp4");
+}
+
+TEST_F(RenderCommand, TwoSourcesAreAnInputError) {
+  ExpectInputError("--genome " + kGenome + " --config " + Path("short.yaml") + " --run " + Path("r"), Path("x.png"),
+                   "give exactly one of");
+}
+
+}  // namespace

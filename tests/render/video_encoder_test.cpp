@@ -1,0 +1,154 @@
+// The MP4 writer, checked by decoding the file back with libavformat/libavcodec.
+
+#include <gtest/gtest.h>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+}
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "render/reference_scene.hpp"
+#include "render/renderer.hpp"
+#include "render/video_encoder.hpp"
+
+namespace pdw::render {
+namespace {
+
+std::filesystem::path TempDir() {
+  const auto dir = std::filesystem::temp_directory_path() / ("pdw_video_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+struct Decoded {
+  std::string codec;
+  int width = 0, height = 0;
+  double duration = 0;  ///< (unit: s)
+  std::vector<std::vector<std::uint8_t>> luma;  ///< one Y plane per decoded frame
+};
+
+Decoded Decode(const std::string& path) {
+  Decoded d;
+  AVFormatContext* fmt = nullptr;
+  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) throw std::runtime_error("cannot open " + path);
+  avformat_find_stream_info(fmt, nullptr);
+  const int index = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  AVStream* st = fmt->streams[index];
+  const AVCodec* codec = avcodec_find_decoder(st->codecpar->codec_id);
+  AVCodecContext* ctx = avcodec_alloc_context3(codec);
+  avcodec_parameters_to_context(ctx, st->codecpar);
+  avcodec_open2(ctx, codec, nullptr);
+  d.codec = avcodec_get_name(st->codecpar->codec_id);
+  d.width = st->codecpar->width;
+  d.height = st->codecpar->height;
+  d.duration = st->duration * av_q2d(st->time_base);
+  AVPacket* pkt = av_packet_alloc();
+  AVFrame* frame = av_frame_alloc();
+  auto receive = [&] {
+    while (avcodec_receive_frame(ctx, frame) == 0) {
+      std::vector<std::uint8_t> y(std::size_t(frame->width) * frame->height);
+      for (int r = 0; r < frame->height; ++r) std::copy_n(frame->data[0] + r * frame->linesize[0], frame->width, &y[std::size_t(r) * frame->width]);
+      d.luma.push_back(std::move(y));
+    }
+  };
+  while (av_read_frame(fmt, pkt) >= 0) {
+    if (pkt->stream_index == index) {
+      avcodec_send_packet(ctx, pkt);
+      receive();
+    }
+    av_packet_unref(pkt);
+  }
+  avcodec_send_packet(ctx, nullptr);
+  receive();
+  av_frame_free(&frame);
+  av_packet_free(&pkt);
+  avcodec_free_context(&ctx);
+  avformat_close_input(&fmt);
+  return d;
+}
+
+double MeanAbsDiff(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += std::abs(int(a[i]) - int(b[i]));
+  return s / a.size();
+}
+
+TEST(Mp4Encoder, ReferenceWalkDecodesBackFrameForFrame) {
+  RenderSettings rs;
+  rs.width = 160;
+  rs.height = 120;
+  Renderer renderer(rs);
+  const auto path = (TempDir() / "walk.mp4").string();
+  VideoSettings vs;
+  vs.fps = 30;
+  // 1 s of walking at 30 fps is 31 frames (t = 0 .. 1 s), plus a 0.5 s hold of 15 frames.
+  const long long frames = renderer.Video(ReferenceWalk(1.0, 60.0), CameraMode::kSide, path, vs, Overlay{}, 0.5);
+  ASSERT_EQ(frames, 46);
+  const Decoded d = Decode(path);
+  EXPECT_EQ(d.codec, "h264");
+  EXPECT_EQ(d.width, 160);
+  EXPECT_EQ(d.height, 120);
+  ASSERT_EQ(d.luma.size(), 46u);
+  EXPECT_NEAR(d.duration, 46.0 / 30.0, 1e-3);
+  // The walk moves; the hold does not.
+  EXPECT_GT(MeanAbsDiff(d.luma[0], d.luma[30]), 2.0);
+  EXPECT_LT(MeanAbsDiff(d.luma[40], d.luma[45]), 1.0);
+}
+
+TEST(Mp4Encoder, IndexIsAtTheFrontForFastStart) {
+  const auto path = (TempDir() / "fast.mp4").string();
+  VideoSettings vs;
+  vs.width = 32;
+  vs.height = 32;
+  Mp4Encoder enc(path, vs);
+  for (int i = 0; i < 5; ++i) {
+    Image img(32, 32);
+    std::fill(img.rgb.begin(), img.rgb.end(), std::uint8_t(i * 40));
+    enc.Add(img);
+  }
+  enc.Finish();
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto moov = bytes.find("moov"), mdat = bytes.find("mdat");
+  ASSERT_NE(moov, std::string::npos);
+  ASSERT_NE(mdat, std::string::npos);
+  EXPECT_LT(moov, mdat);
+}
+
+TEST(Mp4Encoder, RejectsOddDimensionsAndLeavesNoFile) {
+  const auto path = (TempDir() / "odd.mp4").string();
+  VideoSettings vs;
+  vs.width = 161;
+  vs.height = 120;
+  try {
+    Mp4Encoder enc(path, vs);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("must be positive and even"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+TEST(Mp4Encoder, UnfinishedVideoLeavesNothingUnderItsName) {
+  const auto dir = TempDir() / "unfinished";
+  std::filesystem::create_directories(dir);
+  {
+    VideoSettings vs;
+    vs.width = 32;
+    vs.height = 32;
+    Mp4Encoder enc((dir / "v.mp4").string(), vs);
+    enc.Add(Image(32, 32));
+    // No Finish(): as if rendering had thrown.
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+}  // namespace
+}  // namespace pdw::render
