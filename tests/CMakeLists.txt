@@ -15,6 +15,8 @@ add_executable(core_tests
   sim/simulation_test.cpp
   sim/trajectory_test.cpp
   cli/simulate_command_test.cpp
+  evo/operators_test.cpp
+  evo/evolution_test.cpp
 )
 target_link_libraries(core_tests PRIVATE pdw::core GTest::gtest pdw_options)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

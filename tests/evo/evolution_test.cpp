@@ -1,0 +1,182 @@
+#include "evo/evolution.hpp"
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "core/input_error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace pdw {
+namespace {
+
+constexpr const char* kSmallRun =
+    "world: {slope_deg: 10}\n"
+    "simulation: {max_time: 2}\n"
+    "evolution: {population: 16, generations: 6, seed: 5}\n";
+
+Config Small() { return ParseConfig(kSmallRun, "small.yaml"); }
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("pdw_evo_test_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  return d;
+}
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// generations.csv without its last column (wall_time, the one figure that is not reproducible).
+std::string WithoutWallTime(const std::string& csv) {
+  std::stringstream in(csv), out;
+  std::string line;
+  while (std::getline(in, line)) out << line.substr(0, line.rfind(',')) << "\n";
+  return out.str();
+}
+
+void ExpectSameRun(const fs::path& a, const fs::path& b) {
+  EXPECT_EQ(Read(a / "individuals.csv"), Read(b / "individuals.csv"));
+  EXPECT_EQ(Read(a / "champion.json"), Read(b / "champion.json"));
+  EXPECT_EQ(Read(a / "config.yaml"), Read(b / "config.yaml"));
+  EXPECT_EQ(WithoutWallTime(Read(a / "generations.csv")), WithoutWallTime(Read(b / "generations.csv")));
+}
+
+EvolveOutcome RunTo(const fs::path& dir, int workers, bool resume = false, int stop_after = -1) {
+  std::atomic<bool> stop{false};
+  return Evolve(Small(), {dir.string(), workers, resume}, stop, [&](const GenerationReport& r) {
+    if (r.generation == stop_after) stop = true;
+  });
+}
+
+TEST(Evolution, WritesEveryGenerationWithStableColumns) {
+  const fs::path d = FreshDir("columns");
+  const EvolveOutcome r = RunTo(d, 1);
+  EXPECT_EQ(r.stop_reason, "generations");
+  std::stringstream ind(Read(d / "individuals.csv"));
+  std::string header;
+  std::getline(ind, header);
+  EXPECT_EQ(header.rfind("generation,id,origin,parent1,parent2,r_ini,", 0), 0u);
+  int rows = 0;
+  for (std::string line; std::getline(ind, line);) ++rows;
+  EXPECT_EQ(rows, 16 * 6);
+  std::stringstream gen(Read(d / "generations.csv"));
+  int gens = -1;
+  for (std::string line; std::getline(gen, line);) ++gens;
+  EXPECT_EQ(gens, 6);
+  EXPECT_TRUE(fs::exists(d / "champion.json"));
+  EXPECT_TRUE(fs::exists(d / "checkpoint.json"));
+}
+
+TEST(Evolution, SameSeedSameFilesWithOneAndTwoWorkers) {
+  const fs::path a = FreshDir("w1"), b = FreshDir("w2");
+  RunTo(a, 1);
+  RunTo(b, 2);
+  ExpectSameRun(a, b);
+}
+
+TEST(Evolution, SurvivorsAreNotSimulatedAgain) {
+  const fs::path d = FreshDir("reuse");
+  RunTo(d, 2);
+  std::stringstream gen(Read(d / "generations.csv"));
+  std::string line;
+  std::getline(gen, line);
+  std::getline(gen, line);  // generation 0: all evaluated
+  EXPECT_EQ(line.rfind("0,16,0,", 0), 0u) << line;
+  while (std::getline(gen, line)) {
+    std::stringstream f(line);
+    std::string g, evaluated, reused;
+    std::getline(f, g, ',');
+    std::getline(f, evaluated, ',');
+    std::getline(f, reused, ',');
+    EXPECT_GE(std::stoi(reused), 8) << line;  // the P/2 survivors at least
+    EXPECT_EQ(std::stoi(evaluated) + std::stoi(reused), 16) << line;
+  }
+}
+
+TEST(Evolution, InterruptedAndResumedEqualsUninterrupted) {
+  const fs::path whole = FreshDir("whole"), split = FreshDir("split");
+  RunTo(whole, 2);
+  const EvolveOutcome first = RunTo(split, 1, false, /*stop_after*/ 2);
+  EXPECT_TRUE(first.interrupted);
+  const EvolveOutcome rest = RunTo(split, 2, true);
+  EXPECT_EQ(rest.stop_reason, "generations");
+  ExpectSameRun(whole, split);
+  // Resuming a finished run changes nothing.
+  const std::string before = Read(split / "individuals.csv");
+  EXPECT_TRUE(RunTo(split, 1, true).already_finished);
+  EXPECT_EQ(Read(split / "individuals.csv"), before);
+}
+
+TEST(Evolution, KilledAtAnyMomentResumesToTheSameRun) {
+  const fs::path whole = FreshDir("kill_whole"), killed = FreshDir("kill_9");
+  RunTo(whole, 1);
+  fs::create_directories(killed.parent_path());
+  const fs::path cfg = killed.parent_path() / "small.yaml";
+  std::ofstream(cfg) << kSmallRun;
+  // Kill -9 at several moments of the run, resuming each time.
+  for (int delay_ms : {30, 90, 150, 210}) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      const char* mode = fs::exists(killed / "checkpoint.json") ? "--resume" : nullptr;
+      execl(PDW_BINARY, PDW_BINARY, "evolve", "--config", cfg.c_str(), "--out", killed.c_str(), "--workers", "2",
+            mode, static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+  }
+  std::atomic<bool> stop{false};
+  const bool have_checkpoint = fs::exists(killed / "checkpoint.json");
+  if (!have_checkpoint) fs::remove_all(killed);  // killed before the first checkpoint: start over
+  Evolve(Small(), {killed.string(), 1, have_checkpoint}, stop);
+  ExpectSameRun(whole, killed);
+}
+
+TEST(Evolution, RefusesToOverwriteOrResumeAgainstAnotherConfig) {
+  const fs::path d = FreshDir("refuse");
+  RunTo(d, 1, false, 1);
+  EXPECT_THROW(RunTo(d, 1), InputError);  // a run is already there
+  Config other = Small();
+  other.world.slope_deg = 12;
+  std::atomic<bool> stop{false};
+  try {
+    Evolve(other, {d.string(), 1, true}, stop);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("differs from the run's own config"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Evolution, RefusesADamagedCheckpointAndTouchesNothing) {
+  const fs::path d = FreshDir("damaged");
+  RunTo(d, 1, false, 1);
+  std::string cp = Read(d / "checkpoint.json");
+  cp[cp.size() / 2] = cp[cp.size() / 2] == '1' ? '2' : '1';
+  std::ofstream(d / "checkpoint.json") << cp;
+  const std::string before = Read(d / "individuals.csv");
+  try {
+    RunTo(d, 1, true);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("damaged checkpoint"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(Read(d / "individuals.csv"), before);
+}
+
+}  // namespace
+}  // namespace pdw
