@@ -1,6 +1,11 @@
 #include "render/renderer.hpp"
 
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cstdio>
 #include <ostream>
 
@@ -105,7 +110,7 @@ Image Renderer::ContactSheet(const Trajectory& trajectory, CameraMode mode, int 
   for (int i = 0; i < cells; ++i) {
     const double t = t0 + (cells > 1 ? span * i / (cells - 1) : span);
     Image cell = Downsample(Frame(trajectory, rig, t, none), grid);
-    DrawPanel(cell, label, {Format("t = %.2f s", t)});
+    DrawPanel(cell, label, {Format("t = %.2f s", t)}, /*bottom=*/true);
     Blit(cell, sheet, (i % grid) * cw, (i / grid) * ch);
   }
   if (overlay.enabled) DrawPanel(sheet, *font_, OverlayLines(trajectory, t0 + span, overlay));
@@ -118,7 +123,61 @@ long long Renderer::Video(const Trajectory& trajectory, CameraMode mode, const s
   settings.height = settings_.height;
   Mp4Encoder encoder(path, settings);
   const CameraRig rig(trajectory, mode);
-  for (double t : FrameTimes(trajectory, settings.fps, hold)) encoder.Add(Frame(trajectory, rig, t, overlay));
+
+  // Rendering (llvmpipe) and encoding (x264) each leave a core idle much of the time, so the
+  // encoder runs on its own thread behind a short queue of finished frames.
+  constexpr std::size_t kQueued = 4;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<Image> queue;
+  bool done = false;
+  std::exception_ptr failure;
+  std::thread worker([&] {
+    try {
+      for (;;) {
+        Image frame;
+        {
+          std::unique_lock lock(mutex);
+          changed.wait(lock, [&] { return !queue.empty() || done; });
+          if (queue.empty()) return;
+          frame = std::move(queue.front());
+          queue.pop_front();
+        }
+        changed.notify_all();
+        encoder.Add(frame);
+      }
+    } catch (...) {
+      std::lock_guard lock(mutex);
+      failure = std::current_exception();
+      queue.clear();
+      done = true;
+      changed.notify_all();
+    }
+  });
+  auto stop = [&] {
+    {
+      std::lock_guard lock(mutex);
+      done = true;
+    }
+    changed.notify_all();
+    worker.join();
+  };
+  try {
+    for (double t : FrameTimes(trajectory, settings.fps, hold)) {
+      Image frame = Frame(trajectory, rig, t, overlay);
+      std::unique_lock lock(mutex);
+      changed.wait(lock, [&] { return queue.size() < kQueued || failure; });
+      if (failure) break;
+      queue.push_back(std::move(frame));
+      lock.unlock();
+      changed.notify_all();
+    }
+  } catch (...) {
+    stop();
+    throw;
+  }
+  stop();
+  if (failure) std::rethrow_exception(failure);
   encoder.Finish();
   return encoder.frames();
 }

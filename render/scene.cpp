@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 namespace pdw::render {
@@ -11,7 +12,7 @@ namespace pdw::render {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-enum List : unsigned { kSphere, kCylinder, kCube, kIncline, kListCount };
+enum List : unsigned { kSphere, kHemisphere, kCylinder, kCube, kIncline, kListCount };
 
 // The incline patch: kPatchX tiles either side of the origin in x and kPatchY in y; it is moved in
 // steps of two tiles to follow the camera, so the checker pattern stays fixed on the slope.
@@ -20,9 +21,10 @@ constexpr int kPatchX = 80, kPatchY = 40;
 // Light: fixed in the display frame, from above, slightly uphill and from the viewer's side.
 const Eigen::Vector3d kLightFrom = Eigen::Vector3d(-0.35, -0.55, 1.0).normalized();
 
-void UnitSphere() {
-  constexpr int stacks = 12, slices = 20;
-  for (int i = 0; i < stacks; ++i) {
+// Radius 1; the upper half (z >= 0) only when `half`, for capsule caps (half the triangles).
+void UnitSphere(bool half) {
+  constexpr int stacks = 10, slices = 18;
+  for (int i = half ? stacks / 2 : 0; i < stacks; ++i) {
     const double a0 = kPi * i / stacks - kPi / 2, a1 = kPi * (i + 1) / stacks - kPi / 2;
     glBegin(GL_QUAD_STRIP);
     for (int j = 0; j <= slices; ++j) {
@@ -39,7 +41,7 @@ void UnitSphere() {
 
 // Radius 1, axis z, from z = -0.5 to 0.5 (a capsule's axis is its local z).
 void UnitCylinder() {
-  constexpr int slices = 20;
+  constexpr int slices = 18;
   glBegin(GL_QUAD_STRIP);
   for (int j = 0; j <= slices; ++j) {
     const double b = 2 * kPi * j / slices;
@@ -69,19 +71,21 @@ void UnitCube() {
 constexpr int kCheckerTexels = 64;  // per texture edge; the texture holds 2 x 2 tiles
 
 void Incline(const SceneStyle& s) {
-  const double half_x = kPatchX * s.tile, half_y = kPatchY * s.tile;
-  const double repeats_x = half_x / s.tile, repeats_y = half_y / s.tile;  // texture coordinate = tiles / 2
+  // NOTE: in cells of kCellTiles tiles, not one quad: llvmpipe interpolates texture coordinates
+  // badly on huge triangles clipped by the near plane (the checker vanished in the front view).
+  constexpr int kCellTiles = 8;
   glColor3f(1, 1, 1);
   glNormal3d(0, 0, 1);
   glBegin(GL_QUADS);
-  glTexCoord2d(-repeats_x / 2, -repeats_y / 2);
-  glVertex3d(-half_x, -half_y, 0);
-  glTexCoord2d(repeats_x / 2, -repeats_y / 2);
-  glVertex3d(half_x, -half_y, 0);
-  glTexCoord2d(repeats_x / 2, repeats_y / 2);
-  glVertex3d(half_x, half_y, 0);
-  glTexCoord2d(-repeats_x / 2, repeats_y / 2);
-  glVertex3d(-half_x, half_y, 0);
+  for (int i = -kPatchX; i < kPatchX; i += kCellTiles) {
+    for (int j = -kPatchY; j < kPatchY; j += kCellTiles) {
+      for (const auto& [di, dj] : {std::pair{0, 0}, {kCellTiles, 0}, {kCellTiles, kCellTiles}, {0, kCellTiles}}) {
+        // Texture coordinate = tiles / 2: the texture holds 2 x 2 tiles.
+        glTexCoord2d((i + di) / 2.0, (j + dj) / 2.0);
+        glVertex3d((i + di) * s.tile, (j + dj) * s.tile, 0);
+      }
+    }
+  }
   glEnd();
 }
 
@@ -102,7 +106,9 @@ unsigned CheckerTexture(const SceneStyle& s) {
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, kCheckerTexels, kCheckerTexels, 0, GL_RGB, GL_UNSIGNED_BYTE, texels.data());
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  // NOTE: bilinear within the nearest mip level, not trilinear: half the texel fetches on llvmpipe,
+  // and the level seams do not show on a checker seen at a walker's distance.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   glBindTexture(GL_TEXTURE_2D, 0);
@@ -127,7 +133,10 @@ Rgb Faded(const Rgb& c, float fade) {
 SceneRenderer::SceneRenderer(SceneStyle style) : style_(style) {
   lists_ = glGenLists(kListCount);
   glNewList(lists_ + kSphere, GL_COMPILE);
-  UnitSphere();
+  UnitSphere(false);
+  glEndList();
+  glNewList(lists_ + kHemisphere, GL_COMPILE);
+  UnitSphere(true);
   glEndList();
   glNewList(lists_ + kCylinder, GL_COMPILE);
   UnitCylinder();
@@ -145,6 +154,38 @@ SceneRenderer::~SceneRenderer() {
   glDeleteLists(lists_, kListCount);
   glDeleteTextures(1, &checker_);
 }
+
+namespace {
+
+// The sky: a vertical gradient at the far plane, drawn after the incline so that the depth test
+// skips the pixels the incline already covers (a full-screen quad is not free on llvmpipe).
+void DrawSky(const SceneStyle& style) {
+  glPushAttrib(GL_ENABLE_BIT);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_FOG);
+  glDisable(GL_TEXTURE_2D);
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glPushMatrix();
+  glLoadIdentity();
+  glBegin(GL_QUADS);
+  glColor3f(style.sky_horizon[0], style.sky_horizon[1], style.sky_horizon[2]);
+  glVertex3d(-1, -1, 1);
+  glVertex3d(1, -1, 1);
+  glColor3f(style.sky_top[0], style.sky_top[1], style.sky_top[2]);
+  glVertex3d(1, 1, 1);
+  glVertex3d(-1, 1, 1);
+  glEnd();
+  glPopMatrix();
+  glMatrixMode(GL_PROJECTION);
+  glPopMatrix();
+  glMatrixMode(GL_MODELVIEW);
+  glPopAttrib();
+}
+
+}  // namespace
 
 void SceneRenderer::DrawBodies(const std::vector<GeomInfo>& geoms, const std::vector<BodyInstance>& bodies,
                                bool shadow) const {
@@ -174,10 +215,11 @@ void SceneRenderer::DrawBodies(const std::vector<GeomInfo>& geoms, const std::ve
         case GeomInfo::Shape::kCapsule: {
           const double r = g.size.x(), len = g.size.y();
           for (double end : {-0.5, 0.5}) {
+            // A hemisphere facing out of each end; the negative scale mirrors it for the lower cap.
             glPushMatrix();
             glTranslated(0, 0, end * len);
-            glScaled(r, r, r);
-            glCallList(lists_ + kSphere);
+            glScaled(r, r, end > 0 ? r : -r);
+            glCallList(lists_ + kHemisphere);
             glPopMatrix();
           }
           glScaled(r, r, len);
@@ -196,23 +238,6 @@ void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, c
   glClearColor(style_.sky_horizon[0], style_.sky_horizon[1], style_.sky_horizon[2], 1);
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-
-  // Sky: a vertical gradient behind everything, in normalised device coordinates.
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_LIGHTING);
-  glDisable(GL_FOG);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glBegin(GL_QUADS);
-  glColor3f(style_.sky_horizon[0], style_.sky_horizon[1], style_.sky_horizon[2]);
-  glVertex2d(-1, -1);
-  glVertex2d(1, -1);
-  glColor3f(style_.sky_top[0], style_.sky_top[1], style_.sky_top[2]);
-  glVertex2d(1, 1);
-  glVertex2d(-1, 1);
-  glEnd();
 
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixd(camera.Projection(double(width) / height).data());
@@ -233,6 +258,13 @@ void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, c
   glLightfv(GL_LIGHT0, GL_AMBIENT, none);
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
   glEnable(GL_LIGHT0);
+  // A weak fill light from downhill, so the side facing a front camera is not black.
+  const GLfloat fill_pos[] = {0.8f, 0.3f, 0.4f, 0}, fill[] = {0.28f, 0.28f, 0.30f, 1};
+  glLightfv(GL_LIGHT1, GL_POSITION, fill_pos);
+  glLightfv(GL_LIGHT1, GL_DIFFUSE, fill);
+  glLightfv(GL_LIGHT1, GL_SPECULAR, none);
+  glLightfv(GL_LIGHT1, GL_AMBIENT, none);
+  glEnable(GL_LIGHT1);
   glEnable(GL_COLOR_MATERIAL);
   glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
 
@@ -264,6 +296,7 @@ void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, c
   glDisable(GL_TEXTURE_2D);
   glBindTexture(GL_TEXTURE_2D, 0);
   glPopMatrix();
+  DrawSky(style_);
 
   // Shadows: each body flattened onto the incline along the light, lifted 2 mm against z-fighting;
   // the stencil lets each pixel darken once however many parts overlap.

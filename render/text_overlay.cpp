@@ -102,15 +102,17 @@ int Font::Draw(Image& img, int x, int y, const std::string& text, const std::uin
   return pen - x;
 }
 
-void DrawPanel(Image& img, Font& font, const std::vector<std::string>& lines) {
+void DrawPanel(Image& img, Font& font, const std::vector<std::string>& lines, bool bottom) {
   if (lines.empty()) return;
   const int pad = std::max(3, font.line_height() / 3);
   int w = 0;
   for (const auto& l : lines) w = std::max(w, font.Measure(l));
   const std::uint8_t dark[3] = {16, 20, 28}, white[3] = {255, 255, 255};
-  FillRect(img, pad, pad, w + 2 * pad, int(lines.size()) * font.line_height() + 2 * pad, dark, 0.55);
+  const int h = int(lines.size()) * font.line_height() + 2 * pad;
+  const int top = bottom ? img.height - pad - h : pad;
+  FillRect(img, pad, top, w + 2 * pad, h, dark, 0.55);
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    font.Draw(img, 2 * pad, 2 * pad + int(i) * font.line_height(), lines[i], white);
+    font.Draw(img, 2 * pad, top + pad + int(i) * font.line_height(), lines[i], white);
   }
 }
 

@@ -45,7 +45,8 @@ class Font {
   std::map<char32_t, Glyph> cache_;
 };
 
-/// Draws `lines` in a translucent dark panel at the top-left corner of `img` (white text).
-void DrawPanel(Image& img, Font& font, const std::vector<std::string>& lines);
+/// Draws `lines` in a translucent dark panel at the top-left corner of `img` (white text), or at
+/// the bottom-left corner if `bottom`.
+void DrawPanel(Image& img, Font& font, const std::vector<std::string>& lines, bool bottom = false);
 
 }  // namespace pdw::render

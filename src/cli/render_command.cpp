@@ -178,6 +178,13 @@ int Run(const RenderOptions& o) {
       if (!fs::exists(champion)) ThrowInputError(champion, 0, "--champion", "missing: the run has no champion yet");
       trajectory = SimulateToTrajectory(LoadGenome(champion, config), config, champion);
       overlay.generation = "champion";
+      // champion.json says where the champion was born ({"origin": {"generation": G}}), if it can.
+      std::ifstream in(champion);
+      const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+      if (j.is_object() && j.contains("origin") && j["origin"].is_object() && j["origin"].contains("generation") &&
+          j["origin"]["generation"].is_number_integer()) {
+        overlay.generation = std::to_string(j["origin"]["generation"].get<int>()) + " (champion)";
+      }
     }
     overlay.title = fs::absolute(dir).lexically_normal().filename().string();
     if (overlay.title.empty()) overlay.title = fs::absolute(dir).lexically_normal().parent_path().filename().string();

@@ -94,7 +94,7 @@ TEST_F(RenderCommand, RunReplaysTheBestOfAGeneration) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(fs::exists(Path("g.png")));
   ExpectInputError("--run " + Path("run") + " --generation 9", Path("g9.png"), "no individual in generation 9 (the run has generations 3 to 3)");
-  ExpectInputError("--run " + Path("run") + " --champion", Path("c.png"), "champion.json: missing");
+  ExpectInputError("--run " + Path("run") + " --champion", Path("c.png"), "champion.json: --champion: missing");
 }
 
 TEST_F(RenderCommand, MissingRunIsAnInputError) {
