@@ -8,3 +8,9 @@ target_link_libraries(render_bench PRIVATE pdw::render benchmark::benchmark pdw_
 # Report build time of a 32 x 1200 run (docs/benchmarks.md, "## Reports").
 add_executable(report_bench report_bench.cpp)
 target_link_libraries(report_bench PRIVATE pdw::reports pdw::reports_synthetic benchmark::benchmark pdw_options)
+
+# Simulation step cost against a bare ODE loop, and evaluations per second by worker count
+# (docs/benchmarks.md, "## Simulation" and "## Evolution").
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE pdw::core benchmark::benchmark pdw_options)
+target_compile_definitions(sim_bench PRIVATE PDW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -29,6 +29,7 @@ add_executable(pdw
   cli/main.cpp
   cli/simulate_command.cpp
   cli/evolve_command.cpp
+  cli/render_command.cpp
   cli/report_command.cpp
 )
 target_link_libraries(pdw PRIVATE pdw::core CLI11::CLI11 pdw_options)

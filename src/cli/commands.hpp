@@ -13,6 +13,7 @@ using Action = std::function<int()>;
 
 void AddSimulateCommand(CLI::App& app, Action& action);
 void AddEvolveCommand(CLI::App& app, Action& action);
+void AddRenderCommand(CLI::App& app, Action& action);
 void AddReportCommand(CLI::App& app, Action& action);
 
 }  // namespace pdw::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   pdw::cli::Action action;
   pdw::cli::AddSimulateCommand(app, action);
   pdw::cli::AddEvolveCommand(app, action);
+  pdw::cli::AddRenderCommand(app, action);
   pdw::cli::AddReportCommand(app, action);
   try {
     app.parse(argc, argv);

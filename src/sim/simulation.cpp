@@ -400,7 +400,8 @@ void Simulation::Sense() {
   Ode& o = *ode_;
   const double h = spec_.time_step;
   const Pose torso = pose(Part::kTorso);
-  const double foot_l = FootHeight(Foot::kLeft), foot_r = FootHeight(Foot::kRight);
+  const std::array<double, 2> height = {FootHeight(Foot::kLeft), FootHeight(Foot::kRight)};
+  const double foot_l = height[0], foot_r = height[1];
 
   hip_integral_ += h * (torso.position.z() - std::min(foot_l, foot_r));
   // Roll: tilt of the torso's lateral axis out of the slope's plane (pitch about y leaves it alone).
@@ -409,7 +410,7 @@ void Simulation::Sense() {
 
   for (int f = 0; f < 2; ++f) {
     const Foot foot = static_cast<Foot>(f);
-    if (o.touch[f].Update(h, o.foot_force[f], FootHeight(foot))) {
+    if (o.touch[f].Update(h, o.foot_force[f], height[f])) {
       events_.push_back({SimEvent::Kind::kTouchdown, foot});
       counter_.OnTouchdown(foot);
     }
@@ -434,6 +435,13 @@ void Simulation::Sense() {
 void Simulation::Die(DeathReason r) {
   alive_ = false;
   death_ = r;
+}
+
+void Simulation::StepPhysicsOnly() {
+  Ode& o = *ode_;
+  for (SliderSpring& k : o.knee) k.BeforeStep();
+  dWorldStep(o.world->get(), spec_.time_step);
+  Collide();
 }
 
 void Simulation::Run() {

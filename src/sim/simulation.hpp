@@ -71,6 +71,9 @@ class Simulation {
   bool Step();
   /// Steps until death (the evolution timer is one of the death rules).
   void Run();
+  /// Only the engine's work of a step: contacts, springs, dWorldStep; no sensing, metrics or death
+  /// rules. The floor that bench/sim_bench.cpp compares Step() against.
+  void StepPhysicsOnly();
 
   bool alive() const { return alive_; }
   double time() const { return time_; }
