@@ -22,11 +22,21 @@ Framebuffer::Framebuffer(int width, int height, int samples) : width_(width), he
   glGenRenderbuffers(1, &ms_depth_);
   glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo_);
   glBindRenderbuffer(GL_RENDERBUFFER, ms_color_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
+  // NOTE: one sample means a plain renderbuffer: a "multisample" buffer of one sample still costs a
+  // resolve blit on llvmpipe.
+  const bool ms = samples_ > 1;
+  auto storage = [&](GLenum format) {
+    if (ms) {
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, format, width, height);
+    } else {
+      glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    }
+  };
+  storage(GL_RGBA8);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms_color_);
   // The stencil bits keep planar shadows from darkening a pixel twice.
   glBindRenderbuffer(GL_RENDERBUFFER, ms_depth_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width, height);
+  storage(GL_DEPTH24_STENCIL8);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, ms_depth_);
   const GLenum ms_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
 
@@ -61,10 +71,14 @@ void Framebuffer::Bind() {
 }
 
 void Framebuffer::Read(Image& out) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  if (samples_ > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  } else {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_);
+  }
   if (out.width != width_ || out.height != height_) out = Image(width_, height_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   // Read bottom-up rows into a staging buffer, then store them top row first.

@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <condition_variable>
-#include <deque>
+#include <map>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -123,60 +123,76 @@ long long Renderer::Video(const Trajectory& trajectory, CameraMode mode, const s
   settings.height = settings_.height;
   Mp4Encoder encoder(path, settings);
   const CameraRig rig(trajectory, mode);
+  const std::vector<double> times = FrameTimes(trajectory, settings.fps, hold);
+  const long long total = static_cast<long long>(times.size());
 
-  // Rendering (llvmpipe) and encoding (x264) each leave a core idle much of the time, so the
-  // encoder runs on its own thread behind a short queue of finished frames.
-  constexpr std::size_t kQueued = 4;
+  // llvmpipe leaves a core idle while one thread transforms and bins a frame, and x264 waits for
+  // frames; so frames are rendered by `workers` GL contexts on their own threads (this renderer
+  // takes frames 0, k, 2k, ..., helper renderers the others) and encoded in order on another,
+  // with at most kAhead frames finished but not yet encoded.
+  const int workers = std::max(1, std::min(settings_.video_threads, int(std::max(1u, std::thread::hardware_concurrency()))));
+  const long long kAhead = 2 * workers + 2;
   std::mutex mutex;
   std::condition_variable changed;
-  std::deque<Image> queue;
-  bool done = false;
+  std::map<long long, Image> ready;
+  long long next = 0;  // the next frame to encode
   std::exception_ptr failure;
-  std::thread worker([&] {
+  auto fail = [&] {
+    std::lock_guard lock(mutex);
+    if (!failure) failure = std::current_exception();
+    changed.notify_all();
+  };
+  auto render_frames = [&](Renderer& r, int first) {
+    for (long long i = first; i < total; i += workers) {
+      {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return i < next + kAhead || failure; });
+        if (failure) return;
+      }
+      Image frame = r.Frame(trajectory, rig, times[i], overlay);
+      std::lock_guard lock(mutex);
+      ready.emplace(i, std::move(frame));
+      changed.notify_all();
+    }
+  };
+  std::thread encode([&] {
     try {
       for (;;) {
         Image frame;
         {
           std::unique_lock lock(mutex);
-          changed.wait(lock, [&] { return !queue.empty() || done; });
-          if (queue.empty()) return;
-          frame = std::move(queue.front());
-          queue.pop_front();
+          changed.wait(lock, [&] { return next == total || ready.count(next) || failure; });
+          if (next == total || failure) return;
+          frame = std::move(ready.at(next));
+          ready.erase(next);
         }
-        changed.notify_all();
         encoder.Add(frame);
+        std::lock_guard lock(mutex);
+        ++next;
+        changed.notify_all();
       }
     } catch (...) {
-      std::lock_guard lock(mutex);
-      failure = std::current_exception();
-      queue.clear();
-      done = true;
-      changed.notify_all();
+      fail();
     }
   });
-  auto stop = [&] {
-    {
-      std::lock_guard lock(mutex);
-      done = true;
-    }
-    changed.notify_all();
-    worker.join();
-  };
-  try {
-    for (double t : FrameTimes(trajectory, settings.fps, hold)) {
-      Image frame = Frame(trajectory, rig, t, overlay);
-      std::unique_lock lock(mutex);
-      changed.wait(lock, [&] { return queue.size() < kQueued || failure; });
-      if (failure) break;
-      queue.push_back(std::move(frame));
-      lock.unlock();
-      changed.notify_all();
-    }
-  } catch (...) {
-    stop();
-    throw;
+  std::vector<std::thread> helpers;
+  for (int w = 1; w < workers; ++w) {
+    helpers.emplace_back([&, w] {
+      try {
+        Renderer helper(settings_);
+        render_frames(helper, w);
+      } catch (...) {
+        fail();
+      }
+    });
   }
-  stop();
+  try {
+    render_frames(*this, 0);
+  } catch (...) {
+    fail();
+  }
+  for (std::thread& h : helpers) h.join();
+  encode.join();
   if (failure) std::rethrow_exception(failure);
   encoder.Finish();
   return encoder.frames();

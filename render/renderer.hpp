@@ -25,6 +25,7 @@ struct RenderSettings {
   int width = 1280;     ///< (unit: px)
   int height = 720;     ///< (unit: px)
   int samples = 4;      ///< multisample antialiasing samples (clamped to what the driver offers)
+  int video_threads = 2;  ///< GL contexts rendering a video's frames in parallel (at most the cores)
   SceneStyle style;
 };
 
@@ -57,7 +58,8 @@ class Renderer {
 
   /// Renders the whole life (plus `hold` seconds on the last frame) to an MP4 file, frames
   /// scheduled by simulated time at settings.fps. Returns the number of frames. The video size
-  /// is the renderer's.
+  /// is the renderer's. Uses settings().video_threads - 1 helper contexts on their own threads
+  /// and one encoding thread; frames are identical to Frame()'s whatever the thread count.
   long long Video(const Trajectory& trajectory, CameraMode mode, const std::string& path, VideoSettings settings,
                   const Overlay& overlay, double hold = 1.0);
 

@@ -237,7 +237,9 @@ void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, c
   glViewport(0, 0, width, height);
   glClearColor(style_.sky_horizon[0], style_.sky_horizon[1], style_.sky_horizon[2], 1);
   glClearStencil(0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  // NOTE: no colour clear: the incline and the sky cover every pixel, and a multisampled clear
+  // is a large memset on llvmpipe.
+  glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixd(camera.Projection(double(width) / height).data());

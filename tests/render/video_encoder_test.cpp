@@ -102,6 +102,23 @@ TEST(Mp4Encoder, ReferenceWalkDecodesBackFrameForFrame) {
   EXPECT_LT(MeanAbsDiff(d.luma[40], d.luma[45]), 1.0);
 }
 
+TEST(RendererVideo, SameFramesWithOneOrTwoRenderThreads) {
+  // Frames rendered by a helper context on another thread must be the same pictures, in order.
+  std::vector<Decoded> runs;
+  for (int threads : {1, 2}) {
+    RenderSettings rs;
+    rs.width = 96;
+    rs.height = 64;
+    rs.video_threads = threads;
+    Renderer renderer(rs);
+    const auto path = (TempDir() / ("threads" + std::to_string(threads) + ".mp4")).string();
+    renderer.Video(ReferenceWalk(0.5, 60.0), CameraMode::kTracking, path, VideoSettings{}, Overlay{}, 0.0);
+    runs.push_back(Decode(path));
+  }
+  ASSERT_EQ(runs[0].luma.size(), 16u);
+  EXPECT_EQ(runs[0].luma, runs[1].luma);
+}
+
 TEST(Mp4Encoder, IndexIsAtTheFrontForFastStart) {
   const auto path = (TempDir() / "fast.mp4").string();
   VideoSettings vs;
