@@ -166,6 +166,21 @@ TEST(Simulation, ResultDoesNotDependOnOtherThreads) {
   }
 }
 
+TEST(Simulation, SlidingDownWithoutSteppingEarnsNoSteps) {
+  // Nearly frictionless: the body slides down the slope on its feet; they never pass each other.
+  WalkerSpec s = AtRest();
+  s.friction = 1e-3;
+  s.hip_stiffness = 0.0;  // no spring closing the legs
+  s.hip_damping = 0.0;
+  SimulationDef def;
+  def.max_time = 1.5;
+  Simulation sim(s, def);
+  sim.Run();
+  const Evaluation r = sim.Result(FitnessDef{});
+  EXPECT_GT(r.distance, 1.0) << "it should have slid";
+  EXPECT_EQ(r.steps, 0);
+}
+
 // --- Death rules, each triggered on purpose ---
 
 DeathReason DeathOf(const WalkerSpec& spec, SimulationDef def = {}) {
