@@ -5,6 +5,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -71,27 +72,32 @@ void Framebuffer::Bind() {
 }
 
 void Framebuffer::Read(Image& out) {
+  if (out.width != width_ || out.height != height_) out = Image(width_, height_);
+  ReadInto(out, width_, height_, 0, 0);
+}
+
+void Framebuffer::ReadInto(Image& out, int w, int h, int x, int y) {
+  assert(w <= width_ && h <= height_ && x >= 0 && y >= 0 && x + w <= out.width && y + h <= out.height);
   if (samples_ > 1) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   } else {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_);
   }
-  if (out.width != width_ || out.height != height_) out = Image(width_, height_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  // Read bottom-up rows into a staging buffer, then store them top row first.
-  static thread_local std::vector<std::uint8_t> rows;
   // NOTE: RGBA is the renderbuffer's own layout, so Mesa copies it without a conversion pass;
   // dropping alpha here is cheaper than asking GL for RGB.
-  const std::size_t stride = std::size_t(width_) * 4;
-  rows.resize(stride * height_);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-  for (int y = 0; y < height_; ++y) {
-    const std::uint8_t* src = &rows[stride * (height_ - 1 - y)];
-    std::uint8_t* dst = out.At(0, y);
-    for (int x = 0; x < width_; ++x, src += 4, dst += 3) {
+  static thread_local std::vector<std::uint8_t> rows;
+  const std::size_t stride = std::size_t(w) * 4;
+  rows.resize(stride * h);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  // GL row 0 is the bottom: it becomes the last row of the rectangle.
+  for (int r = 0; r < h; ++r) {
+    const std::uint8_t* src = &rows[stride * (h - 1 - r)];
+    std::uint8_t* dst = out.At(x, y + r);
+    for (int c = 0; c < w; ++c, src += 4, dst += 3) {
       dst[0] = src[0];
       dst[1] = src[1];
       dst[2] = src[2];

@@ -21,8 +21,11 @@ class Framebuffer {
   /// Binds the multisampled target for drawing and sets the viewport.
   void Bind();
   /// Resolves the samples and reads the pixels into `out` (resized as needed), top row first.
-  /// NOTE: this is the one place where OpenGL's bottom-up rows are flipped.
   void Read(Image& out);
+  /// Resolves and reads the `width` x `height` rectangle at the framebuffer's origin into `out`
+  /// with its top-left corner at (x, y); `out` must hold it.
+  /// NOTE: this is the one place where OpenGL's bottom-up rows are flipped.
+  void ReadInto(Image& out, int width, int height, int x, int y);
 
   int width() const { return width_; }
   int height() const { return height_; }

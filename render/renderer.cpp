@@ -46,10 +46,14 @@ Renderer::Renderer(const RenderSettings& settings, std::ostream* log)
     : settings_(settings), context_(CreateOsMesaContext()) {
   gl_renderer_ = context_->renderer();
   gl_version_ = context_->version();
-  framebuffer_ = std::make_unique<Framebuffer>(settings.width, settings.height, settings.samples);
+  plain_ = std::make_unique<Framebuffer>(settings.width, settings.height, 1);
+  if (settings.samples > 1) {
+    multisample_ = std::make_unique<Framebuffer>(settings.width, settings.height, settings.samples);
+  }
   if (log) {
-    *log << "pdw render: OpenGL " << gl_version_ << " on " << gl_renderer_ << ", " << framebuffer_->samples()
-         << "x multisampling, " << settings.width << "x" << settings.height << "\n";
+    *log << "pdw render: OpenGL " << gl_version_ << " on " << gl_renderer_ << ", "
+         << (multisample_ ? multisample_->samples() : 1) << "x multisampling, " << settings.width << "x"
+         << settings.height << "\n";
   }
   scene_ = std::make_unique<SceneRenderer>(settings.style);
   // Text about 1/28 of the picture high: readable at 720p, still legible on a 160x120 thumbnail.
@@ -60,7 +64,8 @@ Renderer::~Renderer() {
   // GL objects go before the context that owns them, deleted while it is current.
   context_->MakeCurrent();
   scene_.reset();
-  framebuffer_.reset();
+  multisample_.reset();
+  plain_.reset();
   context_.reset();
 }
 
@@ -68,12 +73,29 @@ void Renderer::DrawOverlay(Image& img, const Trajectory& trajectory, double t, c
   if (overlay.enabled) DrawPanel(img, *font_, OverlayLines(trajectory, t, overlay));
 }
 
-const Image& Renderer::Frame(const Trajectory& trajectory, const CameraRig& rig, double t, const Overlay& overlay) {
+void Renderer::DrawScene(const Trajectory& trajectory, const std::vector<BodyInstance>& bodies, const Camera& camera,
+                         Image& out) {
   context_->MakeCurrent();
-  framebuffer_->Bind();
-  scene_->Draw(trajectory.slope_deg, trajectory.geoms, {BodyInstance{PosesAt(trajectory, t), 0}}, rig.At(t),
-               settings_.width, settings_.height);
-  framebuffer_->Read(image_);
+  const int w = settings_.width, h = settings_.height;
+  plain_->Bind();
+  // With multisampling the bodies are drawn only in the multisampled pass below: every pixel they
+  // touch lies in its rectangle.
+  scene_->Draw(trajectory.slope_deg, trajectory.geoms, multisample_ ? std::vector<BodyInstance>{} : bodies, camera, w, h);
+  plain_->Read(out);
+  if (!multisample_) return;
+  // NOTE: only the bodies and their shadows have hard edges (the incline's checker is a filtered
+  // texture, the horizon is fogged), so only the rectangle they cover is drawn again multisampled
+  // and pasted over the plain picture: multisampling the whole frame costs twice a plain one on
+  // llvmpipe. The window keeps the pixel grid, so the paste has no seam.
+  const PixelRect box = scene_->BodiesBounds(trajectory.slope_deg, trajectory.geoms, bodies, camera, w, h);
+  if (box.width <= 0 || box.height <= 0) return;
+  multisample_->Bind();
+  scene_->Draw(trajectory.slope_deg, trajectory.geoms, bodies, camera, w, h, &box);
+  multisample_->ReadInto(out, box.width, box.height, box.x, box.y);
+}
+
+const Image& Renderer::Frame(const Trajectory& trajectory, const CameraRig& rig, double t, const Overlay& overlay) {
+  DrawScene(trajectory, {BodyInstance{PosesAt(trajectory, t), 0}}, rig.At(t), image_);
   DrawOverlay(image_, trajectory, t, overlay);
   return image_;
 }
@@ -87,12 +109,9 @@ Image Renderer::Filmstrip(const Trajectory& trajectory, int count, const Overlay
     times.push_back(t0 + span * i / (count - 1));
     bodies.push_back({PosesAt(trajectory, times.back()), 0.55f * float(count - 1 - i) / float(count - 1)});
   }
-  context_->MakeCurrent();
   const Camera cam = FramePath(trajectory, times, double(settings_.width) / settings_.height);
-  framebuffer_->Bind();
-  scene_->Draw(trajectory.slope_deg, trajectory.geoms, bodies, cam, settings_.width, settings_.height);
   Image out;
-  framebuffer_->Read(out);
+  DrawScene(trajectory, bodies, cam, out);
   DrawOverlay(out, trajectory, times.back(), overlay);
   return out;
 }

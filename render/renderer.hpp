@@ -24,7 +24,7 @@ class Font;
 struct RenderSettings {
   int width = 1280;     ///< (unit: px)
   int height = 720;     ///< (unit: px)
-  int samples = 4;      ///< multisample antialiasing samples (clamped to what the driver offers)
+  int samples = 4;      ///< multisample antialiasing samples for the bodies (clamped to what the driver offers)
   int video_threads = 2;  ///< GL contexts rendering a video's frames in parallel (at most the cores)
   SceneStyle style;
 };
@@ -71,7 +71,10 @@ class Renderer {
   void DrawOverlay(Image& img, const Trajectory& trajectory, double t, const Overlay& overlay);
   RenderSettings settings_;
   std::unique_ptr<GlContext> context_;
-  std::unique_ptr<Framebuffer> framebuffer_;
+  void DrawScene(const Trajectory& trajectory, const std::vector<BodyInstance>& bodies, const Camera& camera,
+                 Image& out);
+  std::unique_ptr<Framebuffer> plain_;        ///< single-sampled, the whole picture
+  std::unique_ptr<Framebuffer> multisample_;  ///< multisampled, the part the bodies cover (null: samples <= 1)
   std::unique_ptr<SceneRenderer> scene_;
   std::unique_ptr<Font> font_;
   std::string gl_renderer_, gl_version_;

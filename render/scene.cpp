@@ -2,6 +2,7 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -124,6 +125,32 @@ Eigen::Matrix4d Transform(const Eigen::Vector3d& t, const Eigen::Quaterniond& q)
   return m;
 }
 
+// Clip-space transform that maps the pixels of `window` (of a width x height picture) onto the
+// whole viewport, so a sub-rectangle can be drawn on its own with the same pixel grid.
+Eigen::Matrix4d WindowMatrix(const PixelRect* window, int width, int height) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  if (!window) return m;
+  // Window edges in normalised device coordinates (GL y points up; picture rows point down).
+  const double x0 = 2.0 * window->x / width - 1, x1 = 2.0 * (window->x + window->width) / width - 1;
+  const double y1 = 1 - 2.0 * window->y / height, y0 = 1 - 2.0 * (window->y + window->height) / height;
+  m(0, 0) = 2 / (x1 - x0);
+  m(0, 3) = -(x1 + x0) / (x1 - x0);
+  m(1, 1) = 2 / (y1 - y0);
+  m(1, 3) = -(y1 + y0) / (y1 - y0);
+  return m;
+}
+
+// Flattens the slope frame onto the incline along the key light, lifted 2 mm against z-fighting.
+Eigen::Matrix4d ShadowMatrix(const Eigen::Matrix3d& to_display) {
+  const Eigen::Vector3d d = -(to_display.transpose() * kLightFrom);
+  Eigen::Matrix4d flatten = Eigen::Matrix4d::Identity();
+  flatten(0, 2) = -d.x() / d.z();
+  flatten(1, 2) = -d.y() / d.z();
+  flatten(2, 2) = 0;
+  flatten(2, 3) = 0.002;
+  return flatten;
+}
+
 Rgb Faded(const Rgb& c, float fade) {
   return {c[0] + (1 - c[0]) * fade, c[1] + (1 - c[1]) * fade, c[2] + (1 - c[2]) * fade};
 }
@@ -159,14 +186,14 @@ namespace {
 
 // The sky: a vertical gradient at the far plane, drawn after the incline so that the depth test
 // skips the pixels the incline already covers (a full-screen quad is not free on llvmpipe).
-void DrawSky(const SceneStyle& style) {
+void DrawSky(const SceneStyle& style, const Eigen::Matrix4d& window) {
   glPushAttrib(GL_ENABLE_BIT);
   glDisable(GL_LIGHTING);
   glDisable(GL_FOG);
   glDisable(GL_TEXTURE_2D);
   glMatrixMode(GL_PROJECTION);
   glPushMatrix();
-  glLoadIdentity();
+  glLoadMatrixd(window.data());
   glMatrixMode(GL_MODELVIEW);
   glPushMatrix();
   glLoadIdentity();
@@ -232,17 +259,69 @@ void SceneRenderer::DrawBodies(const std::vector<GeomInfo>& geoms, const std::ve
   }
 }
 
+PixelRect SceneRenderer::BodiesBounds(double slope_deg, const std::vector<GeomInfo>& geoms,
+                                     const std::vector<BodyInstance>& bodies, const Camera& camera, int width,
+                                     int height) const {
+  const PixelRect whole{0, 0, width, height};
+  const Eigen::Matrix3d to_display = SlopeToDisplay(slope_deg);
+  Eigen::Matrix4d slope = Eigen::Matrix4d::Identity();
+  slope.block<3, 3>(0, 0) = to_display;
+  const Eigen::Matrix4d view_proj = camera.Projection(double(width) / height) * camera.View() * slope;
+  const Eigen::Matrix4d flatten = ShadowMatrix(to_display);
+  double x0 = width, y0 = height, x1 = 0, y1 = 0;
+  for (const BodyInstance& body : bodies) {
+    for (const GeomInfo& g : geoms) {
+      const auto part = static_cast<std::size_t>(g.part);
+      if (part >= body.poses.size()) continue;
+      // Half extents of the geom's bounding box in its own frame.
+      Eigen::Vector3d half = g.size / 2;
+      switch (g.shape) {
+        case GeomInfo::Shape::kBox: break;
+        case GeomInfo::Shape::kSphere: half = Eigen::Vector3d::Constant(g.size.x()); break;
+        case GeomInfo::Shape::kCapsule: half = {g.size.x(), g.size.x(), g.size.y() / 2 + g.size.x()}; break;
+      }
+      const Eigen::Matrix4d model =
+          Transform(body.poses[part].position, body.poses[part].rotation) * Transform(g.offset, g.rotation);
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector4d local((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(),
+                                    (corner & 4 ? 1 : -1) * half.z(), 1);
+        for (const Eigen::Vector4d& p : {Eigen::Vector4d(model * local), Eigen::Vector4d(flatten * model * local)}) {
+          const Eigen::Vector4d clip = view_proj * p;
+          if (clip.w() < camera.near_plane) return whole;  // reaches behind the camera
+          x0 = std::min(x0, (clip.x() / clip.w() + 1) / 2 * width);
+          x1 = std::max(x1, (clip.x() / clip.w() + 1) / 2 * width);
+          y0 = std::min(y0, (1 - clip.y() / clip.w()) / 2 * height);
+          y1 = std::max(y1, (1 - clip.y() / clip.w()) / 2 * height);
+        }
+      }
+    }
+  }
+  constexpr int kPad = 3;
+  const int left = std::max(0, int(std::floor(x0)) - kPad), top = std::max(0, int(std::floor(y0)) - kPad);
+  const int right = std::min(width, int(std::ceil(x1)) + kPad), bottom = std::min(height, int(std::ceil(y1)) + kPad);
+  if (right <= left || bottom <= top) return {0, 0, 0, 0};
+  return {left, top, right - left, bottom - top};
+}
+
 void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, const std::vector<BodyInstance>& bodies,
-                         const Camera& camera, int width, int height) const {
-  glViewport(0, 0, width, height);
-  glClearColor(style_.sky_horizon[0], style_.sky_horizon[1], style_.sky_horizon[2], 1);
+                         const Camera& camera, int width, int height, const PixelRect* window) const {
+  const Eigen::Matrix4d to_window = WindowMatrix(window, width, height);
+  if (window) {
+    // The scissor keeps the clear to the window: the buffer may be larger.
+    glViewport(0, 0, window->width, window->height);
+    glScissor(0, 0, window->width, window->height);
+    glEnable(GL_SCISSOR_TEST);
+  } else {
+    glViewport(0, 0, width, height);
+    glDisable(GL_SCISSOR_TEST);
+  }
   glClearStencil(0);
   // NOTE: no colour clear: the incline and the sky cover every pixel, and a multisampled clear
   // is a large memset on llvmpipe.
   glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
   glMatrixMode(GL_PROJECTION);
-  glLoadMatrixd(camera.Projection(double(width) / height).data());
+  glLoadMatrixd(Eigen::Matrix4d(to_window * camera.Projection(double(width) / height)).data());
   glMatrixMode(GL_MODELVIEW);
   glLoadMatrixd(camera.View().data());
   glEnable(GL_DEPTH_TEST);
@@ -298,16 +377,11 @@ void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, c
   glDisable(GL_TEXTURE_2D);
   glBindTexture(GL_TEXTURE_2D, 0);
   glPopMatrix();
-  DrawSky(style_);
+  DrawSky(style_, to_window);
 
   // Shadows: each body flattened onto the incline along the light, lifted 2 mm against z-fighting;
   // the stencil lets each pixel darken once however many parts overlap.
-  const Eigen::Vector3d d = -(to_display.transpose() * kLightFrom);
-  Eigen::Matrix4d flatten = Eigen::Matrix4d::Identity();
-  flatten(0, 2) = -d.x() / d.z();
-  flatten(1, 2) = -d.y() / d.z();
-  flatten(2, 2) = 0;
-  flatten(2, 3) = 0.002;
+  const Eigen::Matrix4d flatten = ShadowMatrix(to_display);
   glDisable(GL_LIGHTING);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

@@ -35,6 +35,11 @@ struct BodyInstance {
   float fade = 0;
 };
 
+/// A rectangle of the picture in pixels, top-left origin (x right, y down).
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
 /// Owns the display lists for the meshes and the incline; needs the current GlContext for its whole
 /// lifetime. Not thread-safe.
 class SceneRenderer {
@@ -46,8 +51,15 @@ class SceneRenderer {
 
   /// Clears the bound framebuffer and draws the scene of `geoms` on an incline of `slope_deg`,
   /// one walker per entry of `bodies`, seen by `camera`, into a `width` x `height` viewport.
+  /// With `window`, only that part of the `width` x `height` picture is drawn, into a viewport of
+  /// the window's size at the framebuffer's origin; its pixels match the full picture's.
   void Draw(double slope_deg, const std::vector<GeomInfo>& geoms, const std::vector<BodyInstance>& bodies,
-            const Camera& camera, int width, int height) const;
+            const Camera& camera, int width, int height, const PixelRect* window = nullptr) const;
+
+  /// The pixels that the bodies and their shadows may cover in a `width` x `height` picture, padded
+  /// by a few pixels and clipped to it; the whole picture if a body reaches behind the camera.
+  PixelRect BodiesBounds(double slope_deg, const std::vector<GeomInfo>& geoms, const std::vector<BodyInstance>& bodies,
+                         const Camera& camera, int width, int height) const;
 
   const SceneStyle& style() const { return style_; }
 
