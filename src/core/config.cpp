@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -189,6 +190,104 @@ void ReadGenes(const YAML::Node& node, const std::string& file, Config& c) {
   }
 }
 
+/// Every scalar field of a config, once: the parser and the writer both walk this list, so a field
+/// cannot be read without being written to a run's config.yaml, or the other way round.
+template <typename Visitor>
+void VisitScalarFields(Config& c, Visitor& v) {
+  v.Section("world");
+  v.Number("slope_deg", c.world.slope_deg, 0.0, 45.0, "degree");
+  v.Number("gravity", c.world.gravity, 0.0, 30.0, "m s^-2", true);
+  v.Number("friction", c.world.friction, 0.0, 10.0, "", true);
+  v.Number("contact_stiffness", c.world.contact_stiffness, 1e3, 1e8, "N m^-1");
+  v.Number("contact_damping", c.world.contact_damping, 0.0, 1e6, "N s m^-1");
+  v.Number("time_step", c.world.time_step, 1e-5, 0.01, "s");
+  v.Bool("feet", c.world.feet);
+  v.EndSection();
+
+  v.Section("simulation");
+  v.Number("max_time", c.simulation.max_time, 0.0, 3600.0, "s", true);
+  v.Number("record_fps", c.simulation.record_fps, 0.0, 1000.0, "", true);
+  v.Number("touch_min_time", c.simulation.touch_min_time, 0.0, 1.0, "s");
+  v.Number("touch_force_fraction", c.simulation.touch_force_fraction, 0.0, 1.0);
+  v.Number("lift_clearance", c.simulation.lift_clearance, 0.0, 0.1, "m");
+  v.Number("pass_margin", c.simulation.pass_margin, 0.0, 0.5, "m");
+  v.Number("speed_limit", c.simulation.speed_limit, 0.0, 1e4, "m s^-1", true);
+  v.Number("stall_speed", c.simulation.stall_speed, 0.0, 10.0, "m s^-1");
+  v.Number("stall_time", c.simulation.stall_time, 0.0, 3600.0, "s");
+  v.EndSection();
+
+  v.Section("body");
+  v.Number("arm_length_fraction", c.body.arm_length_fraction, 0.0, 1.0);
+  v.Number("arm_mass_fraction", c.body.arm_mass_fraction, 0.0, 2.0);
+  v.Number("arm_radius_fraction", c.body.arm_radius_fraction, 0.0, 2.0, "", true);
+  v.Number("leg_compression_max", c.body.leg_compression_max, 0.0, 0.5, "m");
+  v.Number("leg_extension_max", c.body.leg_extension_max, 0.0, 0.1, "m");
+  v.Number("hip_rest_deg", c.body.hip_rest_deg, -90.0, 90.0, "degree");
+  v.EndSection();
+
+  v.Section("fitness");
+  v.Choice("function", c.fitness.function, {"walking", "running"});
+  v.Number("epsilon", c.fitness.epsilon, 0.0, 1e3);
+  v.Number("froude_target", c.fitness.froude_target, 0.0, 100.0);
+  v.Number("roll_floor", c.fitness.roll_floor, 0.0, 1.0, "rad", true);
+  v.Number("hip_floor", c.fitness.hip_floor, 0.0, 1.0, "m", true);
+  v.Number("froude_floor", c.fitness.froude_floor, 0.0, 1.0, "", true);
+  v.EndSection();
+
+  v.Section("evolution");
+  v.Integer("population", c.evolution.population, 4, 100000);
+  v.Integer("generations", c.evolution.generations, 1, 1000000);
+  v.Number("crossover_rate", c.evolution.crossover_rate, 0.0, 1.0);
+  v.Number("mutation_rate", c.evolution.mutation_rate, 0.0, 1.0);
+  v.Number("mutation_amount", c.evolution.mutation_amount, 0.0, 1.0);
+  v.Choice("mutation_scale", c.evolution.mutation_scale, {"value", "range", "mixed"});
+  v.Number("target_fitness", c.evolution.target_fitness, 0.0, 1e300);
+  v.Integer("target_steps", c.evolution.target_steps, 0, 1000000);
+  v.Number("wall_time_limit", c.evolution.wall_time_limit, 0.0, 1e9, "s");
+  v.Unsigned64("seed", c.evolution.seed);
+  v.EndSection();
+}
+
+/// Reads the fields of VisitScalarFields from the YAML sections.
+class ParseVisitor {
+ public:
+  ParseVisitor(SectionReader& top, std::string file) : top_(top), file_(std::move(file)) {}
+  void Section(const char* name) { section_.emplace(top_.Take(name), file_, name); }
+  void EndSection() {
+    section_->Finish();
+    section_.reset();
+  }
+  void Number(const char* k, double& x, double lo, double hi, const char* unit = "", bool lo_open = false) {
+    section_->Number(k, x, lo, hi, unit, lo_open);
+  }
+  void Integer(const char* k, int& x, int lo, int hi) { section_->Integer(k, x, lo, hi); }
+  void Unsigned64(const char* k, std::uint64_t& x) { section_->Unsigned64(k, x); }
+  void Bool(const char* k, bool& x) { section_->Bool(k, x); }
+  void Choice(const char* k, std::string& x, const std::vector<std::string>& allowed) { section_->Choice(k, x, allowed); }
+  [[noreturn]] void Fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
+    top_.Fail(at, key, what);
+  }
+
+ private:
+  SectionReader& top_;
+  std::string file_;
+  std::optional<SectionReader> section_;
+};
+
+/// Writes the fields of VisitScalarFields as YAML.
+struct EmitVisitor {
+  YAML::Emitter& y;
+  void Section(const char* name) { y << YAML::Key << name << YAML::Value << YAML::BeginMap; }
+  void EndSection() { y << YAML::EndMap; }
+  template <typename T>
+  void Put(const char* k, const T& x) { y << YAML::Key << k << YAML::Value << x; }
+  void Number(const char* k, double& x, double, double, const char* = "", bool = false) { Put(k, x); }
+  void Integer(const char* k, int& x, int, int) { Put(k, x); }
+  void Unsigned64(const char* k, std::uint64_t& x) { Put(k, x); }
+  void Bool(const char* k, bool& x) { Put(k, x); }
+  void Choice(const char* k, std::string& x, const std::vector<std::string>&) { Put(k, x); }
+};
+
 }  // namespace
 
 Config Config::Defaults() {
@@ -215,62 +314,13 @@ Config ParseConfig(const std::string& yaml_text, const std::string& source) {
   SectionReader top(root, source, "");
   if (!root.IsMap()) top.Fail(root, "", "a config must be a mapping of sections (world, simulation, body, fitness, evolution, genes)");
 
-  SectionReader w(top.Take("world"), source, "world");
-  w.Number("slope_deg", c.world.slope_deg, 0.0, 45.0, "degree");
-  w.Number("gravity", c.world.gravity, 0.0, 30.0, "m s^-2", true);
-  w.Number("friction", c.world.friction, 0.0, 10.0, "", true);
-  w.Number("contact_stiffness", c.world.contact_stiffness, 1e3, 1e8, "N m^-1");
-  w.Number("contact_damping", c.world.contact_damping, 0.0, 1e6, "N s m^-1");
-  w.Number("time_step", c.world.time_step, 1e-5, 0.01, "s");
-  w.Bool("feet", c.world.feet);
-  w.Finish();
-
-  SectionReader s(top.Take("simulation"), source, "simulation");
-  s.Number("max_time", c.simulation.max_time, 0.0, 3600.0, "s", true);
-  s.Number("record_fps", c.simulation.record_fps, 0.0, 1000.0, "", true);
-  s.Number("touch_min_time", c.simulation.touch_min_time, 0.0, 1.0, "s");
-  s.Number("touch_force_fraction", c.simulation.touch_force_fraction, 0.0, 1.0);
-  s.Number("lift_clearance", c.simulation.lift_clearance, 0.0, 0.1, "m");
-  s.Number("pass_margin", c.simulation.pass_margin, 0.0, 0.5, "m");
-  s.Number("speed_limit", c.simulation.speed_limit, 0.0, 1e4, "m s^-1", true);
-  s.Number("stall_speed", c.simulation.stall_speed, 0.0, 10.0, "m s^-1");
-  s.Number("stall_time", c.simulation.stall_time, 0.0, 3600.0, "s");
-  s.Finish();
-
-  SectionReader b(top.Take("body"), source, "body");
-  b.Number("arm_length_fraction", c.body.arm_length_fraction, 0.0, 1.0);
-  b.Number("arm_mass_fraction", c.body.arm_mass_fraction, 0.0, 2.0);
-  b.Number("arm_radius_fraction", c.body.arm_radius_fraction, 0.0, 2.0, "", true);
-  b.Number("leg_compression_max", c.body.leg_compression_max, 0.0, 0.5, "m");
-  b.Number("leg_extension_max", c.body.leg_extension_max, 0.0, 0.1, "m");
-  b.Number("hip_rest_deg", c.body.hip_rest_deg, -90.0, 90.0, "degree");
-  b.Finish();
-
-  SectionReader f(top.Take("fitness"), source, "fitness");
-  f.Choice("function", c.fitness.function, {"walking", "running"});
-  f.Number("epsilon", c.fitness.epsilon, 0.0, 1e3);
-  f.Number("froude_target", c.fitness.froude_target, 0.0, 100.0);
-  f.Number("roll_floor", c.fitness.roll_floor, 0.0, 1.0, "rad", true);
-  f.Number("hip_floor", c.fitness.hip_floor, 0.0, 1.0, "m", true);
-  f.Number("froude_floor", c.fitness.froude_floor, 0.0, 1.0, "", true);
-  f.Finish();
-
-  SectionReader e(top.Take("evolution"), source, "evolution");
-  e.Integer("population", c.evolution.population, 4, 100000);
+  ParseVisitor reader(top, source);
+  VisitScalarFields(c, reader);
   if (c.evolution.population % 4 != 0) {
-    e.Fail(root["evolution"]["population"], "evolution.population",
-           std::to_string(c.evolution.population) + " is not a multiple of 4 (P/2 parents are paired to make P/2 offspring)");
+    reader.Fail(root["evolution"]["population"], "evolution.population",
+                std::to_string(c.evolution.population) +
+                    " is not a multiple of 4 (P/2 parents are paired to make P/2 offspring)");
   }
-  e.Integer("generations", c.evolution.generations, 1, 1000000);
-  e.Number("crossover_rate", c.evolution.crossover_rate, 0.0, 1.0);
-  e.Number("mutation_rate", c.evolution.mutation_rate, 0.0, 1.0);
-  e.Number("mutation_amount", c.evolution.mutation_amount, 0.0, 1.0);
-  e.Choice("mutation_scale", c.evolution.mutation_scale, {"value", "range", "mixed"});
-  e.Number("target_fitness", c.evolution.target_fitness, 0.0, 1e300);
-  e.Integer("target_steps", c.evolution.target_steps, 0, 1000000);
-  e.Number("wall_time_limit", c.evolution.wall_time_limit, 0.0, 1e9, "s");
-  e.Unsigned64("seed", c.evolution.seed);
-  e.Finish();
 
   // The slope gene's fixed value follows the world unless genes.slope says otherwise.
   c.genes[Index(Gene::slope)].fixed = c.world.slope_deg;
@@ -291,54 +341,9 @@ std::string ToYaml(const Config& c) {
   YAML::Emitter y;
   y.SetDoublePrecision(17);
   y << YAML::BeginMap;
-  y << YAML::Key << "world" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "slope_deg" << YAML::Value << c.world.slope_deg;
-  y << YAML::Key << "gravity" << YAML::Value << c.world.gravity;
-  y << YAML::Key << "friction" << YAML::Value << c.world.friction;
-  y << YAML::Key << "contact_stiffness" << YAML::Value << c.world.contact_stiffness;
-  y << YAML::Key << "contact_damping" << YAML::Value << c.world.contact_damping;
-  y << YAML::Key << "time_step" << YAML::Value << c.world.time_step;
-  y << YAML::Key << "feet" << YAML::Value << c.world.feet;
-  y << YAML::EndMap;
-  y << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "max_time" << YAML::Value << c.simulation.max_time;
-  y << YAML::Key << "record_fps" << YAML::Value << c.simulation.record_fps;
-  y << YAML::Key << "touch_min_time" << YAML::Value << c.simulation.touch_min_time;
-  y << YAML::Key << "touch_force_fraction" << YAML::Value << c.simulation.touch_force_fraction;
-  y << YAML::Key << "lift_clearance" << YAML::Value << c.simulation.lift_clearance;
-  y << YAML::Key << "pass_margin" << YAML::Value << c.simulation.pass_margin;
-  y << YAML::Key << "speed_limit" << YAML::Value << c.simulation.speed_limit;
-  y << YAML::Key << "stall_speed" << YAML::Value << c.simulation.stall_speed;
-  y << YAML::Key << "stall_time" << YAML::Value << c.simulation.stall_time;
-  y << YAML::EndMap;
-  y << YAML::Key << "body" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "arm_length_fraction" << YAML::Value << c.body.arm_length_fraction;
-  y << YAML::Key << "arm_mass_fraction" << YAML::Value << c.body.arm_mass_fraction;
-  y << YAML::Key << "arm_radius_fraction" << YAML::Value << c.body.arm_radius_fraction;
-  y << YAML::Key << "leg_compression_max" << YAML::Value << c.body.leg_compression_max;
-  y << YAML::Key << "leg_extension_max" << YAML::Value << c.body.leg_extension_max;
-  y << YAML::Key << "hip_rest_deg" << YAML::Value << c.body.hip_rest_deg;
-  y << YAML::EndMap;
-  y << YAML::Key << "fitness" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "function" << YAML::Value << c.fitness.function;
-  y << YAML::Key << "epsilon" << YAML::Value << c.fitness.epsilon;
-  y << YAML::Key << "froude_target" << YAML::Value << c.fitness.froude_target;
-  y << YAML::Key << "roll_floor" << YAML::Value << c.fitness.roll_floor;
-  y << YAML::Key << "hip_floor" << YAML::Value << c.fitness.hip_floor;
-  y << YAML::Key << "froude_floor" << YAML::Value << c.fitness.froude_floor;
-  y << YAML::EndMap;
-  y << YAML::Key << "evolution" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "population" << YAML::Value << c.evolution.population;
-  y << YAML::Key << "generations" << YAML::Value << c.evolution.generations;
-  y << YAML::Key << "crossover_rate" << YAML::Value << c.evolution.crossover_rate;
-  y << YAML::Key << "mutation_rate" << YAML::Value << c.evolution.mutation_rate;
-  y << YAML::Key << "mutation_amount" << YAML::Value << c.evolution.mutation_amount;
-  y << YAML::Key << "mutation_scale" << YAML::Value << c.evolution.mutation_scale;
-  y << YAML::Key << "target_fitness" << YAML::Value << c.evolution.target_fitness;
-  y << YAML::Key << "target_steps" << YAML::Value << c.evolution.target_steps;
-  y << YAML::Key << "wall_time_limit" << YAML::Value << c.evolution.wall_time_limit;
-  y << YAML::Key << "seed" << YAML::Value << c.evolution.seed;
-  y << YAML::EndMap;
+  EmitVisitor writer{y};
+  Config copy = c;  // the visitor takes fields by reference; writing never changes them
+  VisitScalarFields(copy, writer);
   y << YAML::Key << "genes" << YAML::Value << YAML::BeginMap;
   for (std::size_t i = 0; i < kGeneCount; ++i) {
     const GeneBounds& g = c.genes[i];
