@@ -5,9 +5,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <string>
-#include <unistd.h>
 
 #include "render/playback.hpp"
 #include "render/reference_scene.hpp"
@@ -16,6 +18,14 @@
 namespace {
 
 using namespace pdw::render;
+
+// CPU time of the whole process, all threads (llvmpipe's and x264's included) (unit: s). On a
+// shared machine this is steadier than wall time, and on 2 idle cores wall >= CPU / 2.
+double ProcessCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 RenderSettings Hd(int samples = 4) {
   RenderSettings s;
@@ -31,11 +41,13 @@ void BM_RenderFrame720p(benchmark::State& state) {
   const CameraRig rig(walk, CameraMode::kTracking);
   const auto times = FrameTimes(walk, 30);
   std::size_t i = 0;
+  const double cpu0 = ProcessCpuSeconds();
   for (auto _ : state) {
     const Image& img = renderer.Frame(walk, rig, times[i++ % times.size()], Overlay{});
     benchmark::DoNotOptimize(img.rgb.data());
   }
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cpu_ms_per_frame"] = 1e3 * (ProcessCpuSeconds() - cpu0) / double(state.iterations());
 }
 // Argument: multisample count (1 = no antialiasing, 4 = what pdw render uses).
 BENCHMARK(BM_RenderFrame720p)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -47,6 +59,7 @@ void BM_RenderAndEncodeVideo720p(benchmark::State& state) {
   Renderer renderer(Hd());
   const std::string path = "/tmp/pdw_render_bench_" + std::to_string(::getpid()) + ".mp4";
   long long frames = 0;
+  const double cpu0 = ProcessCpuSeconds();
   for (auto _ : state) {
     VideoSettings vs;
     vs.fps = 30;
@@ -55,6 +68,7 @@ void BM_RenderAndEncodeVideo720p(benchmark::State& state) {
   std::remove(path.c_str());
   state.counters["fps"] = benchmark::Counter(double(frames), benchmark::Counter::kIsRate);
   state.counters["frames"] = double(frames) / double(state.iterations());
+  state.counters["cpu_ms_per_frame"] = 1e3 * (ProcessCpuSeconds() - cpu0) / double(frames);
 }
 BENCHMARK(BM_RenderAndEncodeVideo720p)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
