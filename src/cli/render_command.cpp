@@ -190,6 +190,10 @@ int Run(const RenderOptions& o) {
     if (overlay.title.empty()) overlay.title = fs::absolute(dir).lexically_normal().parent_path().filename().string();
   }
   if (!o.title.empty()) overlay.title = o.title;
+  if (!std::isnan(o.time) && (o.time < trajectory.frames.front().time || o.time > trajectory.frames.back().time)) {
+    ThrowInputError("", 0, "--time", "outside the life, which spans [" + std::to_string(trajectory.frames.front().time) +
+                                         ", " + std::to_string(trajectory.frames.back().time) + "] s");
+  }
 
   render::RenderSettings settings;
   settings.width = o.width;
@@ -210,10 +214,6 @@ int Run(const RenderOptions& o) {
     picture = renderer.ContactSheet(trajectory, camera, 4, overlay);
   } else {
     const double t = std::isnan(o.time) ? trajectory.frames.back().time : o.time;
-    if (t < trajectory.frames.front().time || t > trajectory.frames.back().time) {
-      ThrowInputError("", 0, "--time", "outside the life, which spans [" + std::to_string(trajectory.frames.front().time) +
-                                           ", " + std::to_string(trajectory.frames.back().time) + "] s");
-    }
     picture = renderer.Frame(trajectory, render::CameraRig(trajectory, camera), t, overlay);
   }
   render::WritePng(o.out, picture);

@@ -130,4 +130,14 @@ TEST_F(RenderCommand, TwoSourcesAreAnInputError) {
                    "give exactly one of");
 }
 
+TEST_F(RenderCommand, OtherRejectedOptionsNameTheProblem) {
+  const std::string ref = "--genome " + kGenome + " --config " + Path("short.yaml");
+  ExpectInputError(ref + " --filmstrip", Path("x.mp4"), "--filmstrip: makes a picture");
+  ExpectInputError("--genome " + kGenome, Path("x.png"), "--genome and --config go together");
+  ExpectInputError(ref + " --fps 0", Path("x.mp4"), "--fps: must be in [1, 240]");
+  ExpectInputError(ref + " --time 99", Path("x.png"), "--time: outside the life");
+  ExpectInputError("--trajectory " + Path("none.jsonl"), Path("x.png"), "cannot open the trajectory file");
+  ExpectInputError(ref + " --generation 2", Path("x.png"), "--generation: needs --run");
+}
+
 }  // namespace
