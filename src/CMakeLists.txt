@@ -8,6 +8,7 @@ add_library(pdw_core
   sim/ode_support.cpp
   sim/springs.cpp
   sim/step_counter.cpp
+  sim/limit_cycle.cpp
   sim/foot_sensor.cpp
   sim/evaluation.cpp
   sim/simulation.cpp

@@ -214,6 +214,7 @@ void VisitScalarFields(Config& c, Visitor& v) {
   v.Number("speed_limit", c.simulation.speed_limit, 0.0, 1e4, "m s^-1", true);
   v.Number("stall_speed", c.simulation.stall_speed, 0.0, 10.0, "m s^-1");
   v.Number("stall_time", c.simulation.stall_time, 0.0, 3600.0, "s");
+  v.Number("limit_cycle_tolerance", c.simulation.limit_cycle_tolerance, 0.0, 10.0);
   v.EndSection();
 
   v.Section("body");

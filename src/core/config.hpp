@@ -35,6 +35,7 @@ struct SimulationDef {
   double speed_limit = 50.0;           ///< any body faster than this has exploded (unit: m s^-1)
   double stall_speed = 0.01;           ///< slower than this everywhere counts as at rest (unit: m s^-1)
   double stall_time = 2.0;             ///< at rest this long ends the life (unit: s; 0 disables)
+  double limit_cycle_tolerance = 0.02; ///< mean return distance that counts as on a limit cycle (dimensionless)
 };
 
 /// Parts of the body that the genome does not carry.

@@ -8,6 +8,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "core/config.hpp"
+#include "sim/limit_cycle.hpp"
 
 namespace pdw {
 
@@ -46,6 +47,7 @@ struct Evaluation {
   DeathReason death = DeathReason::kTimeout;
   EnergyBudget energy;
   int engine_messages = 0;   ///< ODE warnings/messages raised during the run (should be 0)
+  LimitCycle limit_cycle;    ///< the Poincaré section at foot A's touchdowns (sim/limit_cycle.hpp)
 };
 
 /// Eq. (1): d (S + eps) (1/avg_hip) ln(1 + 1/avg_roll) ln(1 + t), and for "running" eq. (1) times

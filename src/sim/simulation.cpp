@@ -413,6 +413,7 @@ void Simulation::Sense() {
     if (o.touch[f].Update(h, o.foot_force[f], height[f])) {
       events_.push_back({SimEvent::Kind::kTouchdown, foot});
       counter_.OnTouchdown(foot);
+      if (foot == counter_.foot_a()) section_.push_back(SectionNow());
     }
   }
   if (auto ahead = o.pass.Update(FootPoint(Foot::kLeft).x(), FootPoint(Foot::kRight).x())) {
@@ -430,6 +431,19 @@ void Simulation::Sense() {
   for (dBodyID b : o.bodies) fastest = std::max(fastest, ToEigen(dBodyGetLinearVel(b)).norm());
   stall_clock_ = fastest < def_.stall_speed ? stall_clock_ + h : 0.0;
   if (def_.stall_time > 0 && stall_clock_ >= def_.stall_time) Die(DeathReason::kStalled);
+}
+
+SectionState Simulation::SectionNow() const {
+  const double l = spec_.LegLength();
+  const double g = std::max(spec_.gravity, 1e-9);
+  const double rate = std::sqrt(g / l);
+  dBodyID torso = ode_->bodies[0];
+  const Pose p = pose(Part::kTorso);
+  const Vector3d lateral = p.rotation * Vector3d::UnitY();
+  // NOTE: the hinge angle grows as the split closes (see Build), hence the minus sign.
+  return {p.position.z() / l, dBodyGetLinearVel(torso)[0] / std::sqrt(g * l), InterLegAngle(),
+          -dJointGetHingeAngleRate(ode_->hip_split) / rate, std::asin(std::clamp(lateral.z(), -1.0, 1.0)),
+          dBodyGetAngularVel(torso)[0] / rate};
 }
 
 void Simulation::Die(DeathReason r) {
@@ -533,6 +547,7 @@ Evaluation Simulation::Result(const FitnessDef& fitness) const {
   r.death = alive_ ? DeathReason::kTimeout : death_;
   r.energy = {initial_energy_, last_energy_, max_rise_};
   r.engine_messages = OdeMessageCount() - messages_at_start_;
+  r.limit_cycle = AnalyzeLimitCycle(section_, def_.limit_cycle_tolerance);
   r.fitness = Fitness(r, fitness);
   return r;
 }

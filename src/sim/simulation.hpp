@@ -108,6 +108,7 @@ class Simulation {
   void Collide();
   void Sense();
   std::optional<DeathReason> NumericalFailure() const;
+  SectionState SectionNow() const;
   void Die(DeathReason r);
 
   WalkerSpec spec_;
@@ -122,6 +123,7 @@ class Simulation {
   StepCounter counter_;
   std::vector<SimEvent> events_;
   std::vector<Eigen::Vector3d> contact_points_;
+  std::vector<SectionState> section_;  // the walker at each touchdown of foot A
 
   // Accumulated metrics.
   double torso_x0_ = 0.0;

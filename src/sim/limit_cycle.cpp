@@ -1,0 +1,66 @@
+#include "sim/limit_cycle.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace pdw {
+
+namespace {
+constexpr std::array<int, 3> kPeriods = {1, 2, 4};
+
+double Distance(const SectionState& a, const SectionState& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(d);
+}
+}  // namespace
+
+LimitCycle AnalyzeLimitCycle(const std::vector<SectionState>& s, double tolerance) {
+  LimitCycle c;
+  c.crossings = static_cast<int>(s.size());
+  const int n = c.crossings;
+  const int from = n / 2;  // the later half: past the transient
+  int best = -1;
+  for (std::size_t i = 0; i < kPeriods.size(); ++i) {
+    const int p = kPeriods[i];
+    // At least two returns of this period within the later half.
+    if (n - from < p + 2) {
+      c.return_error[i] = -1.0;
+      continue;
+    }
+    double sum = 0;
+    int count = 0;
+    for (int k = from; k + p < n; ++k, ++count) sum += Distance(s[k + p], s[k]);
+    c.return_error[i] = sum / count;
+    if (best < 0 || c.return_error[i] < c.return_error[best]) best = static_cast<int>(i);
+  }
+  if (best < 0) return c;
+  // The shortest period within tolerance: a period-1 cycle is also period 2 and 4.
+  for (std::size_t i = 0; i < kPeriods.size(); ++i) {
+    if (c.return_error[i] >= 0 && c.return_error[i] <= tolerance) {
+      c.period = kPeriods[i];
+      c.periodic = true;
+      return c;
+    }
+  }
+  c.period = kPeriods[best];
+  return c;
+}
+
+nlohmann::json ToJson(const LimitCycle& c) {
+  return {{"crossings", c.crossings},
+          {"period", c.period},
+          {"return_error", {c.return_error[0], c.return_error[1], c.return_error[2]}},
+          {"periodic", c.periodic}};
+}
+
+LimitCycle LimitCycleFromJson(const nlohmann::json& j) {
+  LimitCycle c;
+  c.crossings = j.at("crossings").get<int>();
+  c.period = j.at("period").get<int>();
+  for (int i = 0; i < 3; ++i) c.return_error[i] = j.at("return_error").at(i).get<double>();
+  c.periodic = j.at("periodic").get<bool>();
+  return c;
+}
+
+}  // namespace pdw
