@@ -1,6 +1,7 @@
 #pragma once
-// A multisampled off-screen render target and its single-sampled resolve target, in the current
-// GL context. Antialiasing comes from the multisample buffer (llvmpipe supports 4 samples).
+// An off-screen render target (colour + depth/stencil) in the current GL context: multisampled with
+// a single-sampled resolve target (llvmpipe offers 4 samples), or plain when samples <= 1. The
+// renderer uses one of each (see Renderer::DrawScene).
 
 #include <cstdint>
 
