@@ -11,9 +11,15 @@ namespace {
 
 const std::string kReference = std::string(PDW_SOURCE_DIR) + "/configs/genomes/reference.json";
 
+/// The reference genome's own world (its search widened some gene ranges).
+const Config& RefConfig() {
+  static const Config c = LoadConfig(std::string(PDW_SOURCE_DIR) + "/configs/reference.yaml");
+  return c;
+}
+
 std::string ErrorOf(const nlohmann::json& j) {
   try {
-    GenomeFromJson(j, Config::Defaults(), "g.json");
+    GenomeFromJson(j, RefConfig(), "g.json");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -21,7 +27,7 @@ std::string ErrorOf(const nlohmann::json& j) {
 }
 
 nlohmann::json ReferenceJson() {
-  const Genome g = LoadGenome(kReference, Config::Defaults());
+  const Genome g = LoadGenome(kReference, RefConfig());
   nlohmann::json genes = GenesToJson(g);
   genes.erase("v_ini");
   genes.erase("omega_ini");
@@ -30,7 +36,7 @@ nlohmann::json ReferenceJson() {
 }
 
 TEST(Genome, ReferenceLoadsAndOptionalGenesComeFromTheConfig) {
-  Config c = Config::Defaults();
+  Config c = RefConfig();
   c.genes[Index(Gene::slope)].fixed = 17.0;
   const Genome g = GenomeFromJson(ReferenceJson(), c, "g.json");
   EXPECT_DOUBLE_EQ(g[Gene::slope], 17.0);
@@ -38,10 +44,10 @@ TEST(Genome, ReferenceLoadsAndOptionalGenesComeFromTheConfig) {
 }
 
 TEST(Genome, JsonRoundTripIsExact) {
-  Genome g = GenomeFromJson(ReferenceJson(), Config::Defaults(), "g.json");
+  Genome g = GenomeFromJson(ReferenceJson(), RefConfig(), "g.json");
   g[Gene::k_leg] = 1234.5678901234567;
   const Genome back = GenomeFromJson(nlohmann::json::parse(nlohmann::json{{"genes", GenesToJson(g)}}.dump()),
-                                     Config::Defaults(), "g.json");
+                                     RefConfig(), "g.json");
   EXPECT_EQ(back, g);
   EXPECT_EQ(back.Hash(), g.Hash());
 }
@@ -72,7 +78,7 @@ TEST(Genome, RejectsOutOfRangeAndNonNumericGenes) {
 TEST(Genome, RejectsMalformedFile) {
   EXPECT_NE(ErrorOf(nlohmann::json::array()).find("must be a JSON object"), std::string::npos);
   try {
-    LoadGenome(std::string(PDW_SOURCE_DIR) + "/CMakeLists.txt", Config::Defaults());
+    LoadGenome(std::string(PDW_SOURCE_DIR) + "/CMakeLists.txt", RefConfig());
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("CMakeLists.txt: malformed JSON"), std::string::npos);
@@ -80,8 +86,10 @@ TEST(Genome, RejectsMalformedFile) {
 }
 
 TEST(Genome, FixedGenesOverrideOnlyWhatTheConfigFixes) {
-  Config c = ParseConfig("genes: {m_h: {fixed: 3}}\n", "t.yaml");
-  const Genome g = GenomeFromJson(ReferenceJson(), Config::Defaults(), "g.json");
+  Config c = RefConfig();
+  c.genes[Index(Gene::m_h)].evolve = false;
+  c.genes[Index(Gene::m_h)].fixed = 3.0;
+  const Genome g = GenomeFromJson(ReferenceJson(), RefConfig(), "g.json");
   const Genome f = ApplyFixedGenes(g, c);
   EXPECT_DOUBLE_EQ(f[Gene::m_h], 3.0);
   EXPECT_DOUBLE_EQ(f[Gene::k_leg], g[Gene::k_leg]);

@@ -19,6 +19,12 @@ inline WalkerSpec ReferenceSpec() {
   return MakeWalkerSpec(ReferenceGenome(c), c);
 }
 
+inline Config RunnerConfig() { return LoadConfig(SourcePath("configs/runner.yaml")); }
+inline WalkerSpec RunnerSpec() {
+  const Config c = RunnerConfig();
+  return MakeWalkerSpec(LoadGenome(SourcePath("configs/genomes/runner.json"), c), c);
+}
+
 /// A genome drawn uniformly from the config's ranges, from raw engine bits (the same on every
 /// toolchain, unlike std distributions).
 inline Genome RandomGenome(const Config& c, std::uint64_t seed) {

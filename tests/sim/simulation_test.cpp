@@ -169,16 +169,42 @@ TEST(Simulation, ResultDoesNotDependOnOtherThreads) {
 TEST(Simulation, SlidingDownWithoutSteppingEarnsNoSteps) {
   // Nearly frictionless: the body slides down the slope on its feet; they never pass each other.
   WalkerSpec s = AtRest();
+  s.slope = 0.3;
+  s.roll0 = s.pitch0 = 0.0;
+  s.split0 = 0.0;  // side by side on its wide stance
   s.friction = 1e-3;
-  s.hip_stiffness = 0.0;  // no spring closing the legs
-  s.hip_damping = 0.0;
   SimulationDef def;
   def.max_time = 1.5;
   Simulation sim(s, def);
   sim.Run();
   const Evaluation r = sim.Result(FitnessDef{});
-  EXPECT_GT(r.distance, 1.0) << "it should have slid";
+  EXPECT_GT(r.distance, 1.0) << "it should have slid; died " << ToString(r.death) << " at " << r.lifetime;
   EXPECT_EQ(r.steps, 0);
+}
+
+// --- The two evolved reference bodies: a guard on the whole model ---
+
+TEST(ReferenceBodies, TheWalkerWalksOnAPeriodOneLimitCycle) {
+  const Config c = ReferenceConfig();
+  const Evaluation r = Simulate(ReferenceSpec(), c);
+  EXPECT_EQ(r.death, DeathReason::kTimeout) << "it should still be walking at " << c.simulation.max_time << " s";
+  EXPECT_GE(r.steps, 30);
+  EXPECT_LT(r.flight_time, 0.01 * r.lifetime);  // walking: a foot is always down
+  EXPECT_LT(r.froude, 0.5);
+  EXPECT_LT(r.avg_roll, 0.1);
+  EXPECT_TRUE(r.limit_cycle.periodic);
+  EXPECT_EQ(r.limit_cycle.period, 1);
+  EXPECT_LT(r.limit_cycle.return_error[0], 1e-3);  // observed 7e-5
+  EXPECT_EQ(r.energy.max_rise, 0.0);
+}
+
+TEST(ReferenceBodies, TheRunnerRunsWithFlightPhases) {
+  const Config c = testing_support::RunnerConfig();
+  const Evaluation r = Simulate(testing_support::RunnerSpec(), c);
+  EXPECT_EQ(r.death, DeathReason::kTimeout);
+  EXPECT_GE(r.steps, 20);
+  EXPECT_GT(r.flight_time, 0.25 * r.lifetime);  // observed 62%
+  EXPECT_GT(r.froude, 1.0);                     // a running gait by the Froude number
 }
 
 // --- Death rules, each triggered on purpose ---
