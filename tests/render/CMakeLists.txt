@@ -20,4 +20,10 @@ target_compile_definitions(render_tests PRIVATE
   PDW_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   PDW_GOLDEN_OUT="${CMAKE_CURRENT_BINARY_DIR}/golden_out")
 add_dependencies(render_tests pdw)
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS render)
+set(_render_test_env "")
+if(PDW_SANITIZE STREQUAL "thread")
+  # Mesa's llvmpipe is not instrumented; tsan.supp says why its reports are suppressed.
+  set(_render_test_env "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+endif()
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 120 LABELS render ENVIRONMENT "${_render_test_env}")

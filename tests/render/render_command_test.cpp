@@ -36,8 +36,13 @@ CliRun Pdw(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-const std::string kSrc = PDW_SOURCE_DIR;
-const std::string kGenome = kSrc + "/configs/genomes/reference.json";
+// NOTE: the tests write their own genome (the hand-tuned body first committed as
+// configs/genomes/reference.json) so that retuning that file never breaks the render command tests.
+constexpr const char* kGenomeText = R"({"description": "render test body", "genes": {
+  "r_ini": 0.0, "p_ini": 0.0, "theta_ini": 20.0, "m_h": 5.0, "m_l1": 1.0, "m_l2": 0.5, "m_foot": 0.2,
+  "r_l1": 0.03, "r_l2": 0.025, "r_foot": 0.15, "l_l1": 0.4, "l_l2": 0.4, "hip_len": 0.2,
+  "k_leg": 10000.0, "c_leg": 50.0, "kappa_hip": 0.05, "C_hip": 0.001, "WH_torso": 0.15, "h_foot": -0.1,
+  "foot_x": 0.03}})";
 
 class RenderCommand : public ::testing::Test {
  protected:
@@ -47,6 +52,7 @@ class RenderCommand : public ::testing::Test {
     fs::create_directories(dir_);
     // A short life keeps the in-process simulation fast.
     Write("short.yaml", "world: {slope_deg: 10}\nsimulation: {max_time: 0.4}\n");
+    genome_ = Write("genome.json", kGenomeText);
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Write(const std::string& name, const std::string& text) {
@@ -66,10 +72,11 @@ class RenderCommand : public ::testing::Test {
     for (const auto& e : fs::directory_iterator(dir_)) EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
   }
   fs::path dir_;
+  std::string genome_;  ///< path of the test genome
 };
 
 TEST_F(RenderCommand, GenomeAndConfigGiveAPicture) {
-  const CliRun r = Pdw("--genome " + kGenome + " --config " + Path("short.yaml") + " --width 64 --height 48 --out " + Path("a.png"));
+  const CliRun r = Pdw("--genome " + genome_ + " --config " + Path("short.yaml") + " --width 64 --height 48 --out " + Path("a.png"));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("llvmpipe"), std::string::npos) << "the GL renderer is logged: " << r.out;
   const pdw::render::Image img = pdw::render::ReadPng(Path("a.png"));
@@ -80,8 +87,7 @@ TEST_F(RenderCommand, GenomeAndConfigGiveAPicture) {
 TEST_F(RenderCommand, RunReplaysTheBestOfAGeneration) {
   Write("run/config.yaml", "world: {slope_deg: 10}\nsimulation: {max_time: 0.4}\n");
   // individuals.csv from the reference genome's genes, twice in generation 3 with different fitness.
-  std::ifstream g(kGenome);
-  const std::string genome_text((std::istreambuf_iterator<char>(g)), std::istreambuf_iterator<char>());
+  const std::string genome_text = kGenomeText;
   std::string header = "generation,id", row;
   for (const auto& gene : pdw::kGenes) {
     if (!gene.table_one) continue;
@@ -112,28 +118,28 @@ TEST_F(RenderCommand, CorruptTrajectoryIsAnInputError) {
 }
 
 TEST_F(RenderCommand, OddVideoDimensionsAreAnInputError) {
-  ExpectInputError("--genome " + kGenome + " --config " + Path("short.yaml") + " --width 321 --height 240", Path("x.mp4"),
+  ExpectInputError("--genome " + genome_ + " --config " + Path("short.yaml") + " --width 321 --height 240", Path("x.mp4"),
                    "an mp4 needs even dimensions");
 }
 
 TEST_F(RenderCommand, UnknownCameraIsAnInputError) {
-  ExpectInputError("--genome " + kGenome + " --config " + Path("short.yaml") + " --camera drone", Path("x.png"),
+  ExpectInputError("--genome " + genome_ + " --config " + Path("short.yaml") + " --camera drone", Path("x.png"),
                    "unknown camera 'drone'");
 }
 
 TEST_F(RenderCommand, UnknownOutputTypeIsAnInputError) {
-  ExpectInputError("--genome " + kGenome + " --config " + Path("short.yaml"), Path("x.gif"), "must end in .mp4");
+  ExpectInputError("--genome " + genome_ + " --config " + Path("short.yaml"), Path("x.gif"), "must end in .mp4");
 }
 
 TEST_F(RenderCommand, TwoSourcesAreAnInputError) {
-  ExpectInputError("--genome " + kGenome + " --config " + Path("short.yaml") + " --run " + Path("r"), Path("x.png"),
+  ExpectInputError("--genome " + genome_ + " --config " + Path("short.yaml") + " --run " + Path("r"), Path("x.png"),
                    "give exactly one of");
 }
 
 TEST_F(RenderCommand, OtherRejectedOptionsNameTheProblem) {
-  const std::string ref = "--genome " + kGenome + " --config " + Path("short.yaml");
+  const std::string ref = "--genome " + genome_ + " --config " + Path("short.yaml");
   ExpectInputError(ref + " --filmstrip", Path("x.mp4"), "--filmstrip: makes a picture");
-  ExpectInputError("--genome " + kGenome, Path("x.png"), "--genome and --config go together");
+  ExpectInputError("--genome " + genome_, Path("x.png"), "--genome and --config go together");
   ExpectInputError(ref + " --fps 0", Path("x.mp4"), "--fps: must be in [1, 240]");
   ExpectInputError(ref + " --time 99", Path("x.png"), "--time: outside the life");
   ExpectInputError("--trajectory " + Path("none.jsonl"), Path("x.png"), "cannot open the trajectory file");
