@@ -1,6 +1,7 @@
 #include "evo/evolution.hpp"
 
 #include <chrono>
+#include <filesystem>
 
 #include "evo/evaluator.hpp"
 
@@ -12,8 +13,9 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, const s
   const auto started = Clock::now();
   EvolveOutcome out;
   RunState& state = out.state;
-  RunDirectory run = options.resume ? RunDirectory::Resume(options.out_dir, config, state)
-                                    : RunDirectory::Create(options.out_dir, config);
+  const bool has_checkpoint = std::filesystem::exists(options.out_dir + "/checkpoint.json");
+  RunDirectory run = options.resume && has_checkpoint ? RunDirectory::Resume(options.out_dir, config, state)
+                                                      : RunDirectory::Create(options.out_dir, config);
   if (state.finished) {
     out.already_finished = true;
     out.stop_reason = state.stop_reason;

@@ -148,10 +148,11 @@ RunDirectory RunDirectory::Create(const std::string& dir, const Config& config) 
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) ThrowInputError(dir, 0, "--out", "cannot create the run directory: " + ec.message());
-  for (const char* f : {kCheckpoint, kIndividuals, kGenerations, kChampion}) {
-    if (fs::exists(run.Path(f))) {
-      ThrowInputError(run.Path(f), 0, "--out", "the directory already holds a run; use --resume to continue it or choose another --out");
-    }
+  // NOTE: only a checkpoint makes a run. Files without one are a run killed before its first
+  // generation was complete: nothing in them is kept, so it starts afresh (with or without --resume).
+  if (fs::exists(run.Path(kCheckpoint))) {
+    ThrowInputError(run.Path(kCheckpoint), 0, "--out",
+                    "the directory already holds a run; use --resume to continue it or choose another --out");
   }
   run.config_yaml_ = ToYaml(config);
   WriteFileAtomically(run.Path(kConfig), run.config_yaml_);

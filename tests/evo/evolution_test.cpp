@@ -141,10 +141,19 @@ TEST(Evolution, KilledAtAnyMomentResumesToTheSameRun) {
     waitpid(pid, &status, 0);
   }
   std::atomic<bool> stop{false};
-  const bool have_checkpoint = fs::exists(killed / "checkpoint.json");
-  if (!have_checkpoint) fs::remove_all(killed);  // killed before the first checkpoint: start over
-  Evolve(Small(), {killed.string(), 1, have_checkpoint}, stop);
+  Evolve(Small(), {killed.string(), 1, /*resume*/ true}, stop);
   ExpectSameRun(whole, killed);
+}
+
+TEST(Evolution, ARunKilledBeforeItsFirstCheckpointStartsAfresh) {
+  const fs::path whole = FreshDir("fresh_whole"), early = FreshDir("fresh_early");
+  RunTo(whole, 1);
+  // What a kill during generation 0 leaves: the config, the CSV headers, part of a row.
+  fs::create_directories(early);
+  std::ofstream(early / "config.yaml") << "junk";
+  std::ofstream(early / "individuals.csv") << IndividualsHeader() << "0,0,initial,-1,-1,0.1";
+  EXPECT_FALSE(RunTo(early, 2, /*resume*/ true).interrupted);
+  ExpectSameRun(whole, early);
 }
 
 TEST(Evolution, RefusesToOverwriteOrResumeAgainstAnotherConfig) {
