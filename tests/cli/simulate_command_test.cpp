@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/command.hpp"
+
 #include <sys/wait.h>
 
 #include <array>
@@ -15,19 +17,10 @@
 
 namespace {
 
-struct CliRun {
-  int code;
-  std::string out;
-};
+using pdw::testing_support::CommandResult;
 
-CliRun Pdw(const std::string& args) {
-  const std::string cmd = std::string(PDW_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+CommandResult Pdw(const std::string& args) {
+  return pdw::testing_support::RunCommand(std::string(PDW_BINARY) + " " + args);
 }
 
 const std::string kSrc = PDW_SOURCE_DIR;
@@ -42,7 +35,7 @@ std::filesystem::path TempFile(const std::string& name, const std::string& text)
 }
 
 TEST(SimulateCommand, PrintsTheResultAsJson) {
-  const CliRun r = Pdw("simulate " + kRef + " --json");
+  const CommandResult r = Pdw("simulate " + kRef + " --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"steps", "distance", "lifetime", "avg_hip", "avg_roll", "froude", "flight_time",
@@ -54,7 +47,7 @@ TEST(SimulateCommand, PrintsTheResultAsJson) {
 
 TEST(SimulateCommand, BadInputIsExitCodeTwoWithOneLine) {
   const auto bad_config = TempFile("bad.yaml", "world:\n  slope_deg: 99\n");
-  CliRun r = Pdw("simulate --config " + bad_config.string() + " --genome " + kSrc + "/configs/genomes/reference.json");
+  CommandResult r = Pdw("simulate --config " + bad_config.string() + " --genome " + kSrc + "/configs/genomes/reference.json");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("bad.yaml:2: world.slope_deg: 99 is out of range [0, 45] degree"), std::string::npos) << r.out;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
@@ -76,7 +69,7 @@ TEST(SimulateCommand, WritesATrajectoryOnlyWhenComplete) {
   const auto dir = TempFile("x", "").parent_path();
   const auto traj = dir / "walk.jsonl";
   std::filesystem::remove(traj);
-  const CliRun r = Pdw("simulate " + kRef + " --trajectory " + traj.string());
+  const CommandResult r = Pdw("simulate " + kRef + " --trajectory " + traj.string());
   ASSERT_EQ(r.code, 0) << r.out;
   ASSERT_TRUE(std::filesystem::exists(traj));
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
@@ -85,7 +78,7 @@ TEST(SimulateCommand, WritesATrajectoryOnlyWhenComplete) {
 }
 
 TEST(Cli, HelpListsTheCommands) {
-  const CliRun r = Pdw("--help");
+  const CommandResult r = Pdw("--help");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("simulate"), std::string::npos);
   EXPECT_EQ(Pdw("simulate --help").code, 0);

@@ -15,25 +15,17 @@
 #include <string>
 
 #include "core/genes.hpp"
+#include "support/command.hpp"
 #include "render/png_io.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code;
-  std::string out;
-};
+using CliRun = pdw::testing_support::CommandResult;
 
 CliRun Pdw(const std::string& args) {
-  const std::string cmd = std::string(PDW_BINARY) + " render " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return pdw::testing_support::RunCommand(std::string(PDW_BINARY) + " render " + args);
 }
 
 // NOTE: the tests write their own genome (the hand-tuned body first committed as

@@ -12,6 +12,8 @@
 #include <map>
 #include <sstream>
 #include <string>
+
+#include "support/command.hpp"
 #include <vector>
 
 namespace pdw::reports::testing_support {
@@ -25,22 +27,8 @@ inline std::filesystem::path FreshDir(const std::string& name) {
   return dir;
 }
 
-struct CommandResult {
-  int code = -1;
-  std::string out;  ///< stdout and stderr together
-};
-
-/// Runs a shell command line, capturing its output.
-inline CommandResult RunCommand(const std::string& command) {
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  CommandResult r;
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using pdw::testing_support::CommandResult;
+using pdw::testing_support::RunCommand;
 
 inline CommandResult Pdw(const std::string& args) { return RunCommand(std::string(PDW_BINARY) + " " + args); }
 
