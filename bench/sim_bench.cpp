@@ -64,11 +64,11 @@ void BM_BareOdeLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_BareOdeLoop)->Unit(benchmark::kMillisecond);
 
-// A fixed population of the quick config, evaluated from scratch with W workers.
+// A fixed population (P = 256) of the quick config, evaluated from scratch with W workers.
 void BM_Evaluations(benchmark::State& state) {
   const pdw::Config c = pdw::LoadConfig(kSrc + "/configs/quick.yaml");
   pdw::Config big = c;
-  big.evolution.population = 64;
+  big.evolution.population = 256;  // the paper's P: a batch long enough that its tail (one thread idle at the end) is small
   std::int64_t next_id = 0;
   const pdw::Population initial = pdw::InitialPopulation(big, next_id);
   const std::atomic<bool> stop{false};
