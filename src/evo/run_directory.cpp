@@ -92,7 +92,12 @@ std::string IndividualRow(int generation, const Individual& ind) {
                    r.flight_time, r.energy.initial, r.energy.final, r.energy.max_rise, r.fitness}) {
     row += "," + Num(v);
   }
-  row += "," + std::string(ToString(r.death)) + "," + (ind.reused ? "1" : "0") + "\n";
+  row += "," + std::string(ToString(r.death)) + "," + (ind.reused ? "1" : "0");
+  // The period's own return error (-1 when too few touchdowns to judge).
+  const int p = r.limit_cycle.period;
+  const double lc_error = p == 1 ? r.limit_cycle.return_error[0] : p == 2 ? r.limit_cycle.return_error[1]
+                          : p == 4 ? r.limit_cycle.return_error[2] : -1.0;
+  row += "," + std::to_string(p) + "," + Num(lc_error) + "\n";
   return row;
 }
 
@@ -134,7 +139,7 @@ std::string IndividualsHeader() {
   std::string h = "generation,id,origin,parent1,parent2";
   for (const GeneInfo& g : kGenes) h += "," + std::string(g.name);
   h += ",steps,distance,lifetime,avg_hip,avg_roll,froude,flight_time,energy_initial,energy_final,energy_max_rise,"
-       "fitness,death_reason,reused\n";
+       "fitness,death_reason,reused,limit_cycle_period,limit_cycle_error\n";
   return h;
 }
 
