@@ -11,6 +11,7 @@
 
 #include "core/config.hpp"
 #include "core/genes.hpp"
+#include "evo/run_directory.hpp"
 #include "reports/run_data.hpp"
 #include "util/atomic_file.hpp"
 
@@ -33,13 +34,10 @@ void WriteSyntheticRun(const std::string& dir, const SyntheticRunDef& def) {
 
   std::string individuals;
   individuals.reserve(static_cast<std::size_t>(def.population) * def.generations * 260);
-  individuals += "generation,id,origin,parent1,parent2";
-  for (const GeneInfo& g : kGenes) individuals += "," + std::string(g.name);
-  individuals += ",steps,distance,lifetime,avg_hip,avg_roll,froude,flight_time,energy_initial,energy_final,"
-                 "energy_max_rise,fitness,death_reason,reused\n";
+  // The headers pdw evolve writes, from the same functions.
+  individuals += IndividualsHeader();
   std::ostringstream generations;
-  generations << "generation,evaluated,reused,fitness_max,fitness_mean,fitness_median,fitness_min,steps_max,"
-                 "steps_mean,best_id,distinct_genomes,wall_time\n";
+  generations << GenerationsHeader();
 
   struct Best {
     double fitness = -1;
@@ -88,7 +86,7 @@ void WriteSyntheticRun(const std::string& dir, const SyntheticRunDef& def) {
       for (double x : genes) individuals += "," + num(x);
       individuals += "," + std::to_string(steps) + "," + num(distance) + "," + num(lifetime) + ",0.4,0.02,0.1,0," +
                      "12.5,11.9,0.001," + num(f) + "," + std::string(kDeathReasons[death]) + "," +
-                     (is_reused ? "1" : "0") + "\n";
+                     (is_reused ? "1" : "0") + ",0,-1\n";  // no limit-cycle verdict
     }
     std::vector<double> sorted = fitness;
     std::sort(sorted.begin(), sorted.end());
