@@ -31,9 +31,12 @@ void PrintProgress(const GenerationReport& r, bool terminal) {
                  r.generations, rate, left, r.champion_fitness, r.best_steps);
     if (done == r.generations) std::fprintf(stderr, "\n");
   } else {
-    std::fprintf(stderr, "generation %d/%d: evaluated %d, reused %d, %.1f evals/s, best %.6g, champion %.6g, steps %d\n",
-                 r.generation, r.generations, r.counts.evaluated, r.counts.reused, rate, r.best_fitness,
-                 r.champion_fitness, r.best_steps);
+    // Generations are numbered from 0; the count in brackets is how many are done.
+    std::fprintf(stderr,
+                 "generation %d (%d/%d done): evaluated %d, reused %d, %.1f evals/s, best %.6g, champion %.6g, "
+                 "steps %d, %.0fs left\n",
+                 r.generation, done, r.generations, r.counts.evaluated, r.counts.reused, rate, r.best_fitness,
+                 r.champion_fitness, r.best_steps, left);
   }
   std::fflush(stderr);
 }
