@@ -227,12 +227,13 @@ void VisitScalarFields(Config& c, Visitor& v) {
   v.EndSection();
 
   v.Section("fitness");
-  v.Choice("function", c.fitness.function, {"walking", "running"});
+  v.Choice("function", c.fitness.function, {"walking", "running", "cycle"});
   v.Number("epsilon", c.fitness.epsilon, 0.0, 1e3);
   v.Number("froude_target", c.fitness.froude_target, 0.0, 100.0);
   v.Number("roll_floor", c.fitness.roll_floor, 0.0, 1.0, "rad", true);
   v.Number("hip_floor", c.fitness.hip_floor, 0.0, 1.0, "m", true);
   v.Number("froude_floor", c.fitness.froude_floor, 0.0, 1.0, "", true);
+  v.Number("cycle_scale", c.fitness.cycle_scale, 0.0, 10.0, "", true);
   v.EndSection();
 
   v.Section("evolution");

@@ -50,12 +50,14 @@ struct BodyDef {
 
 /// The fitness functions of the paper, chosen by name.
 struct FitnessDef {
-  std::string function = "walking";    ///< "walking" (eq. 1) or "running" (eq. 1 times eq. 2)
+  std::string function = "walking";    ///< "walking" (eq. 1), "running" (eq. 1 times eq. 2), or "cycle"
+                                       ///< (eq. 1 times a reward for a limit cycle, the paper's future work E)
   double epsilon = 0.1;                ///< eq. 1's eps: rewards stability before the first step
   double froude_target = 0.5;          ///< eq. 2's Fr0 (running)
   double roll_floor = 1e-3;            ///< avg_roll below this is taken as this (unit: rad)
   double hip_floor = 1e-3;             ///< avg_hip below this is taken as this (unit: m)
   double froude_floor = 1e-3;          ///< |Fr - Fr0| below this is taken as this
+  double cycle_scale = 0.02;           ///< "cycle": the return error at which the reward is ln 2 (dimensionless)
 };
 
 /// How the genetic algorithm treats one gene: its range, whether it evolves, its value if it doesn't.

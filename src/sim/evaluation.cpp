@@ -20,6 +20,13 @@ std::string_view ToString(DeathReason r) {
   return "unknown";
 }
 
+double CycleReward(const LimitCycle& c, double scale) {
+  if (c.period == 0) return 0.0;
+  const double error = c.return_error[c.period == 1 ? 0 : c.period == 2 ? 1 : 2];
+  // The shape of eq. 2: a decaying reward as the error approaches zero, floored so it stays finite.
+  return std::log1p(scale / std::max(error, 1e-9 * scale)) / c.period;
+}
+
 double Fitness(const Evaluation& e, const FitnessDef& def) {
   if (IsNumericalFailure(e.death)) return 0.0;
   const double hip = std::max(e.avg_hip, def.hip_floor);
@@ -29,6 +36,7 @@ double Fitness(const Evaluation& e, const FitnessDef& def) {
   if (def.function == "running") {
     f *= std::log1p(1.0 / std::max(std::abs(e.froude - def.froude_target), def.froude_floor));
   }
+  if (def.function == "cycle") f *= 1.0 + CycleReward(e.limit_cycle, def.cycle_scale);
   return std::isfinite(f) ? f : 0.0;
 }
 

@@ -54,8 +54,13 @@ struct Evaluation {
 /// eq. (2): ln(1 + 1/|Fr - Fr0|). Guards: avg_roll, avg_hip and |Fr - Fr0| are floored at the
 /// FitnessDef floors so that a perfectly upright body scores a large finite number; d is used as is
 /// (a body that went uphill scores negative, which selection counts as zero); a numerical failure
-/// scores 0.
+/// scores 0. "cycle" is eq. (1) times 1 + CycleReward (the paper's future work E).
 double Fitness(const Evaluation& e, const FitnessDef& def);
+
+/// The "cycle" fitness's reward: ln(1 + scale/e) / p, with e the return error of the gait's period p
+/// (1, 2 or 4): large for a gait that returns to the same state step after step, smaller for a limp
+/// or a period doubling, 0 with too few touchdowns to judge. Eq. 1 is multiplied by 1 + this.
+double CycleReward(const LimitCycle& c, double scale);
 
 nlohmann::json ToJson(const Evaluation& e);
 

@@ -303,6 +303,28 @@ TEST(Fitness, EquationOneAndTwo) {
   EXPECT_NEAR(Fitness(e, f), eq1 * std::log(1 + 1 / 0.2), 1e-12);
 }
 
+TEST(Fitness, CycleRewardsAGaitOnALimitCycle) {
+  Evaluation e;
+  e.distance = 2.0;
+  e.steps = 3;
+  e.avg_hip = 0.8;
+  e.avg_roll = 0.05;
+  e.lifetime = 4.0;
+  FitnessDef f;
+  const double eq1 = Fitness(e, f);
+  f.function = "cycle";
+  EXPECT_DOUBLE_EQ(Fitness(e, f), eq1);  // no touchdowns to judge: no reward
+  e.limit_cycle.period = 1;
+  e.limit_cycle.return_error = {f.cycle_scale, 0.5, 0.5};
+  EXPECT_NEAR(Fitness(e, f), eq1 * (1 + std::log(2.0)), 1e-12);
+  const double at_scale = Fitness(e, f);
+  e.limit_cycle.return_error[0] = 0.1 * f.cycle_scale;
+  EXPECT_GT(Fitness(e, f), at_scale);  // closer to the cycle, more reward
+  e.limit_cycle.period = 2;  // the same error as a period-2 gait is worth half as much
+  e.limit_cycle.return_error[1] = 0.1 * f.cycle_scale;
+  EXPECT_NEAR(Fitness(e, f), eq1 * (1 + std::log(11.0) / 2), 1e-12);
+}
+
 TEST(Fitness, GuardsZeroRollAndUphillTravel) {
   Evaluation e;
   e.distance = 1.0;
