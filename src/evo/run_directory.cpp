@@ -93,11 +93,7 @@ std::string IndividualRow(int generation, const Individual& ind) {
     row += "," + Num(v);
   }
   row += "," + std::string(ToString(r.death)) + "," + (ind.reused ? "1" : "0");
-  // The period's own return error (-1 when too few touchdowns to judge).
-  const int p = r.limit_cycle.period;
-  const double lc_error = p == 1 ? r.limit_cycle.return_error[0] : p == 2 ? r.limit_cycle.return_error[1]
-                          : p == 4 ? r.limit_cycle.return_error[2] : -1.0;
-  row += "," + std::to_string(p) + "," + Num(lc_error) + "\n";
+  row += "," + std::to_string(r.limit_cycle.period) + "," + Num(PeriodError(r.limit_cycle)) + "\n";
   return row;
 }
 

@@ -22,7 +22,7 @@ std::string_view ToString(DeathReason r) {
 
 double CycleReward(const LimitCycle& c, double scale) {
   if (c.period == 0) return 0.0;
-  const double error = c.return_error[c.period == 1 ? 0 : c.period == 2 ? 1 : 2];
+  const double error = PeriodError(c);
   // The shape of eq. 2: a decaying reward as the error approaches zero, floored so it stays finite.
   return std::log1p(scale / std::max(error, 1e-9 * scale)) / c.period;
 }

@@ -15,6 +15,13 @@ double Distance(const SectionState& a, const SectionState& b) {
 }
 }  // namespace
 
+double PeriodError(const LimitCycle& c) {
+  for (std::size_t i = 0; i < kPeriods.size(); ++i) {
+    if (kPeriods[i] == c.period) return c.return_error[i];
+  }
+  return -1.0;
+}
+
 LimitCycle AnalyzeLimitCycle(const std::vector<SectionState>& s, double tolerance) {
   LimitCycle c;
   c.crossings = static_cast<int>(s.size());

@@ -23,6 +23,9 @@ struct LimitCycle {
   bool periodic = false;      ///< return_error of `period` within the tolerance
 };
 
+/// The return error of the cycle's own period; -1 when there is no period (too few crossings).
+double PeriodError(const LimitCycle& c);
+
 /// Judges the crossings. `tolerance` is the largest mean return distance (dimensionless) that counts
 /// as being on the cycle. The first half of the crossings is the transient and is left out.
 LimitCycle AnalyzeLimitCycle(const std::vector<SectionState>& crossings, double tolerance);

@@ -88,13 +88,14 @@ void ToOde(const Eigen::Matrix3d& r, dMatrix3 out) {
   }
 }
 
-Eigen::Matrix3d RotationOf(dBodyID body) {
-  const dReal* m = dBodyGetRotation(body);
+Eigen::Matrix3d Matrix3FromOde(const dReal* m) {
   Eigen::Matrix3d r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r(i, j) = m[4 * i + j];
   return r;
 }
+
+Eigen::Matrix3d RotationOf(dBodyID body) { return Matrix3FromOde(dBodyGetRotation(body)); }
 
 Eigen::Quaterniond QuaternionOf(dBodyID body) {
   const dReal* q = dBodyGetQuaternion(body);

@@ -70,6 +70,8 @@ dSurfaceParameters MakeSurface(const ContactModel& model);
 inline Eigen::Vector3d ToEigen(const dReal* v) { return {v[0], v[1], v[2]}; }
 /// ODE's dMatrix3 is 3x4, row-major, the 4th column unused.
 void ToOde(const Eigen::Matrix3d& r, dMatrix3 out);
+/// An ODE dMatrix3 (3x4, row-major, 4th column unused: rotations, a dMass inertia) as an Eigen matrix.
+Eigen::Matrix3d Matrix3FromOde(const dReal* m);
 Eigen::Matrix3d RotationOf(dBodyID body);
 Eigen::Quaterniond QuaternionOf(dBodyID body);
 

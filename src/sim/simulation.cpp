@@ -472,10 +472,6 @@ double Simulation::InterLegAngle() const {
   return ode_->hip_angle_offset - dJointGetHingeAngle(ode_->hip_split);
 }
 
-std::array<double, 2> Simulation::LegExtension() const {
-  return {ode_->knee[0].Extension(), ode_->knee[1].Extension()};
-}
-
 Eigen::Vector3d Simulation::FootPoint(Foot f) const {
   dBodyID b = ode_->bodies[f == Foot::kLeft ? 2 : 4];
   // The foot geom (when present) follows the lower capsule in geoms_, for the same part.
@@ -499,11 +495,8 @@ double Simulation::FootHeight(Foot f) const {
     const GeomInfo& g = geoms_[gi];
     if (g.part != part) continue;
     dGeomID geom = ode_->geoms[gi].get();
-    Matrix3d rot;
-    const dReal* m = dGeomGetRotation(geom);
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) rot(i, j) = m[4 * i + j];
-    lowest = std::min(lowest, LowestPoint(g.shape, g.size, ToEigen(dGeomGetPosition(geom)), rot));
+    lowest = std::min(lowest, LowestPoint(g.shape, g.size, ToEigen(dGeomGetPosition(geom)),
+                                          Matrix3FromOde(dGeomGetRotation(geom))));
   }
   return lowest;
 }
@@ -520,9 +513,7 @@ EnergyTerms Simulation::energy() const {
     const Vector3d v = ToEigen(dBodyGetLinearVel(b));
     const Vector3d w = ToEigen(dBodyGetAngularVel(b));
     const Matrix3d r = RotationOf(b);
-    Matrix3d inertia;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) inertia(i, j) = m.I[4 * i + j];
+    const Matrix3d inertia = Matrix3FromOde(m.I);
     const Vector3d wb = r.transpose() * w;
     e.kinetic += 0.5 * m.mass * v.squaredNorm() + 0.5 * wb.dot(inertia * wb);
     e.potential -= m.mass * gv.dot(ToEigen(dBodyGetPosition(b)));

@@ -90,8 +90,6 @@ class Simulation {
   const std::vector<SimEvent>& events() const { return events_; }
   /// Angle between the legs, left leg forward positive (unit: rad).
   double InterLegAngle() const;
-  /// Leg spring extension from its rest length, left and right (unit: m; negative is compression).
-  std::array<double, 2> LegExtension() const;
   /// Position of each foot's reference point (sphere centre, or lower leg's end cap centre).
   Eigen::Vector3d FootPoint(Foot f) const;
   /// Height of each leg's lowest point above the incline (unit: m).

@@ -286,13 +286,19 @@ TEST(DeathRules, NonFiniteStateIsItsOwnReason) {
 
 // --- Fitness ---
 
-TEST(Fitness, EquationOneAndTwo) {
+/// A life with round numbers, for checking the fitness formulas by hand.
+Evaluation SampleEvaluation() {
   Evaluation e;
   e.distance = 2.0;
   e.steps = 3;
   e.avg_hip = 0.8;
   e.avg_roll = 0.05;
   e.lifetime = 4.0;
+  return e;
+}
+
+TEST(Fitness, EquationOneAndTwo) {
+  Evaluation e = SampleEvaluation();
   e.froude = 0.3;
   FitnessDef f;
   f.epsilon = 0.1;
@@ -304,12 +310,7 @@ TEST(Fitness, EquationOneAndTwo) {
 }
 
 TEST(Fitness, CycleRewardsAGaitOnALimitCycle) {
-  Evaluation e;
-  e.distance = 2.0;
-  e.steps = 3;
-  e.avg_hip = 0.8;
-  e.avg_roll = 0.05;
-  e.lifetime = 4.0;
+  Evaluation e = SampleEvaluation();
   FitnessDef f;
   const double eq1 = Fitness(e, f);
   f.function = "cycle";
