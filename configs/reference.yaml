@@ -14,3 +14,6 @@ genes:
   l_l2: {min: 0.25, max: 0.5}
   hip_len: {min: 0.05, max: 0.6}
   m_l1: {min: 0.2, max: 5}
+  # The walker was evolved with its launch state: these genes are its own, not the config's zeros.
+  v_ini: {evolve: true}
+  omega_ini: {evolve: true}

@@ -4,3 +4,7 @@ world:
   slope_deg: 16.846988631051637
 simulation:
   max_time: 20
+genes:
+  # The runner was evolved with its launch state: these genes are its own, not the config's zeros.
+  v_ini: {evolve: true}
+  omega_ini: {evolve: true}

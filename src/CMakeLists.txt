@@ -12,6 +12,7 @@ add_library(pdw_core
   sim/foot_sensor.cpp
   sim/evaluation.cpp
   sim/simulation.cpp
+  sim/evaluate.cpp
   sim/trajectory.cpp
   util/atomic_file.cpp
   evo/operators.cpp

@@ -17,9 +17,8 @@
 #include "core/input_error.hpp"
 #include "render/png_io.hpp"
 #include "render/renderer.hpp"
-#include "sim/simulation.hpp"
+#include "sim/evaluate.hpp"
 #include "sim/trajectory.hpp"
-#include "sim/walker_spec.hpp"
 
 namespace pdw::cli {
 
@@ -122,7 +121,7 @@ Genome BestOfGeneration(const std::string& csv, int generation, const Config& co
 Trajectory SimulateToTrajectory(const Genome& genome, const Config& config, const std::string& source) {
   std::stringstream stream;
   TrajectoryWriter writer(stream, config.simulation.record_fps);
-  Simulate(MakeWalkerSpec(genome, config), config, &writer);
+  Evaluate(genome, config, &writer);
   return ReadTrajectory(stream, source);
 }
 

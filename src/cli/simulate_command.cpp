@@ -9,9 +9,8 @@
 #include "core/config.hpp"
 #include "core/genome.hpp"
 #include "core/input_error.hpp"
-#include "sim/simulation.hpp"
+#include "sim/evaluate.hpp"
 #include "sim/trajectory.hpp"
-#include "sim/walker_spec.hpp"
 #include "util/atomic_file.hpp"
 
 namespace pdw::cli {
@@ -31,15 +30,14 @@ void AddSimulateCommand(CLI::App& app, Action& action) {
     action = [opt] {
       const Config config = LoadConfig(opt->config);
       const Genome genome = LoadGenome(opt->genome, config);
-      const WalkerSpec spec = MakeWalkerSpec(genome, config);
       Evaluation result;
       if (!opt->trajectory.empty()) {
         AtomicFile file(opt->trajectory);
         TrajectoryWriter writer(file.stream(), config.simulation.record_fps);
-        result = Simulate(spec, config, &writer);
+        result = Evaluate(genome, config, &writer);
         file.Commit();
       } else {
-        result = Simulate(spec, config);
+        result = Evaluate(genome, config);
       }
       if (opt->json) {
         std::cout << ToJson(result).dump(2) << "\n";

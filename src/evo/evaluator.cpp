@@ -4,15 +4,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "sim/simulation.hpp"
-#include "sim/walker_spec.hpp"
+#include "sim/evaluate.hpp"
 
 namespace pdw {
-
-Evaluation EvaluateGenome(const Genome& genome, const Config& config) {
-  const Genome g = ApplyFixedGenes(genome, config);
-  return Simulate(MakeWalkerSpec(g, config), config);
-}
 
 bool EvaluatePopulation(Population& pop, const Population& known, const Config& config, int workers,
                         const std::atomic<bool>& stop, EvaluationCounts& counts) {
@@ -59,7 +53,9 @@ bool EvaluatePopulation(Population& pop, const Population& known, const Config& 
   auto work = [&] {
     for (std::size_t k = next++; k < todo.size() && !stop.load(); k = next++) {
       Individual& ind = pop[todo[k]];
-      ind.result = EvaluateGenome(ind.genome, config);
+      std::optional<Evaluation> result = EvaluateUnlessStopped(ind.genome, config, stop);
+      if (!result) return;
+      ind.result = *result;
       ind.evaluated = true;
     }
   };

@@ -9,9 +9,6 @@
 
 namespace pdw {
 
-/// Simulates one genome in the config's world (fixed genes applied).
-Evaluation EvaluateGenome(const Genome& genome, const Config& config);
-
 struct EvaluationCounts {
   int evaluated = 0;  ///< simulated now
   int reused = 0;     ///< copied from an identical genome (a survivor, or a duplicate)

@@ -543,15 +543,4 @@ Evaluation Simulation::Result(const FitnessDef& fitness) const {
   return r;
 }
 
-Evaluation Simulate(const WalkerSpec& spec, const Config& config, SimulationObserver* observer) {
-  Simulation sim(spec, config.simulation);
-  if (observer) observer->OnStart(sim);
-  while (sim.Step()) {
-    if (observer) observer->OnStep(sim);
-  }
-  Evaluation r = sim.Result(config.fitness);
-  if (observer) observer->OnEnd(sim, r);
-  return r;
-}
-
 }  // namespace pdw

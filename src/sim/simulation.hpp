@@ -135,8 +135,8 @@ class Simulation {
   int messages_at_start_ = 0;
 };
 
-/// Simulates one body from birth to death. `observer`, if given, is called once after construction
-/// and after every step (for trajectories); it must not change the simulation.
+/// Watches a simulation: called once after construction, after every step and at the end (for
+/// trajectories and gait analysis). An observer must not change the simulation.
 class SimulationObserver {
  public:
   virtual ~SimulationObserver() = default;
@@ -144,6 +144,5 @@ class SimulationObserver {
   virtual void OnStep(const Simulation&) {}
   virtual void OnEnd(const Simulation&, const Evaluation&) {}
 };
-Evaluation Simulate(const WalkerSpec& spec, const Config& config, SimulationObserver* observer = nullptr);
 
 }  // namespace pdw

@@ -1,3 +1,4 @@
+#include "sim/evaluate.hpp"
 #include "sim/simulation.hpp"
 
 #include <gtest/gtest.h>

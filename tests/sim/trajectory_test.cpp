@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/input_error.hpp"
+#include "sim/evaluate.hpp"
 #include "sim/sim_fixtures.hpp"
 
 namespace pdw {
