@@ -11,6 +11,7 @@ add_library(pdw_core
   sim/limit_cycle.cpp
   sim/foot_sensor.cpp
   sim/evaluation.cpp
+  sim/body_model.cpp
   sim/simulation.cpp
   sim/evaluate.cpp
   sim/trajectory.cpp

@@ -14,44 +14,6 @@ using Eigen::Matrix3d;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-std::string_view ToString(Part p) {
-  switch (p) {
-    case Part::kTorso: return "torso";
-    case Part::kUpperLeft: return "upper_left";
-    case Part::kLowerLeft: return "lower_left";
-    case Part::kUpperRight: return "upper_right";
-    case Part::kLowerRight: return "lower_right";
-    case Part::kCount: break;
-  }
-  return "?";
-}
-std::string_view ToString(GeomRole r) {
-  switch (r) {
-    case GeomRole::kTorso: return "torso";
-    case GeomRole::kUpperLeg: return "upper_leg";
-    case GeomRole::kLowerLeg: return "lower_leg";
-    case GeomRole::kFoot: return "foot";
-    case GeomRole::kArm: return "arm";
-  }
-  return "?";
-}
-std::string_view ToString(Side s) {
-  switch (s) {
-    case Side::kCentre: return "centre";
-    case Side::kLeft: return "left";
-    case Side::kRight: return "right";
-  }
-  return "?";
-}
-std::string_view ToString(GeomInfo::Shape s) {
-  switch (s) {
-    case GeomInfo::Shape::kBox: return "box";
-    case GeomInfo::Shape::kCapsule: return "capsule";
-    case GeomInfo::Shape::kSphere: return "sphere";
-  }
-  return "?";
-}
-
 namespace {
 
 constexpr int kMaxContactsPerGeom = 8;
@@ -124,6 +86,9 @@ struct Simulation::Ode {
   // Per contact made in the last Collide(): which foot (or -1), depth, and feedback slot.
   struct Made { int foot; double depth; };
   std::vector<Made> made;
+  // Per foot, from the last Collide(): tangential speed of the material at the contacts, summed.
+  std::array<double, 2> slip_sum{};
+  std::array<int, 2> contact_count{};
   std::array<double, 2> foot_force{};
   std::vector<TouchDetector> touch;
   PassDetector pass{0.0};
@@ -302,7 +267,9 @@ void Simulation::Build() {
 
   torso_x0_ = pose(Part::kTorso).position.x();
   Collide();
-  initial_energy_ = last_energy_ = energy().Total();
+  ReadSnapshot(false);
+  for (int f = 0; f < 2; ++f) snapshot_.feet[f].down = o.touch[f].down();
+  initial_energy_ = last_energy_ = snapshot_.energy.Total();
 }
 
 void Simulation::Collide() {
@@ -312,6 +279,8 @@ void Simulation::Collide() {
   contact_points_.clear();
   o.any_contact = false;
   o.forbidden_contact = false;
+  o.slip_sum = {0.0, 0.0};
+  o.contact_count = {0, 0};
   dContactGeom buf[kMaxContactsPerGeom];
   for (std::size_t gi = 0; gi < o.geoms.size(); ++gi) {
     const int n = dCollide(o.geoms[gi].get(), o.plane.get(), kMaxContactsPerGeom, buf, sizeof(dContactGeom));
@@ -338,6 +307,12 @@ void Simulation::Collide() {
       dJointSetFeedback(j, &o.feedback[o.made.size()]);
       o.made.push_back({foot, buf[k].depth});
       contact_points_.push_back(ToEigen(buf[k].pos));
+      if (foot >= 0) {
+        dVector3 v;
+        dBodyGetPointVel(dGeomGetBody(buf[k].g1), buf[k].pos[0], buf[k].pos[1], buf[k].pos[2], v);
+        o.slip_sum[foot] += std::hypot(v[0], v[1]);
+        ++o.contact_count[foot];
+      }
     }
   }
 }
@@ -345,7 +320,7 @@ void Simulation::Collide() {
 bool Simulation::Step() {
   if (!alive_) return false;
   Ode& o = *ode_;
-  events_.clear();
+  snapshot_.events.clear();
   if (o.forbidden_contact) {
     Die(o.forbidden_reason);
     return false;
@@ -373,7 +348,8 @@ bool Simulation::Step() {
   }
 
   Collide();
-  const double e = energy().Total();
+  ReadSnapshot(airborne);
+  const double e = snapshot_.energy.Total();
   max_rise_ = std::max(max_rise_, e - initial_energy_);
   last_energy_ = e;
   if (airborne) flight_time_ += spec_.time_step;
@@ -396,6 +372,34 @@ std::optional<DeathReason> Simulation::NumericalFailure() const {
   return std::nullopt;
 }
 
+void Simulation::ReadSnapshot(bool airborne) {
+  const Ode& o = *ode_;
+  StepSnapshot& s = snapshot_;
+  s.time = time_;
+  s.torso = pose(Part::kTorso);
+  s.torso_velocity = ToEigen(dBodyGetLinearVel(o.bodies[0]));
+  s.torso_angular_velocity = ToEigen(dBodyGetAngularVel(o.bodies[0]));
+  for (int f = 0; f < 2; ++f) {
+    FootSnapshot& foot = s.feet[f];
+    foot.load = o.foot_force[f];
+    foot.in_contact = o.contact_count[f] > 0;
+    foot.height = FootHeight(static_cast<Foot>(f));
+    foot.point = FootPoint(static_cast<Foot>(f));
+    foot.slip_speed = o.contact_count[f] > 0 ? o.slip_sum[f] / o.contact_count[f] : 0.0;
+    foot.leg_extension = o.knee[f].Extension();
+  }
+  s.inter_leg_angle = InterLegAngle();
+  // NOTE: the hinge angle grows as the split closes (see Build), hence the minus sign.
+  s.inter_leg_rate = -dJointGetHingeAngleRate(o.hip_split);
+  s.airborne = airborne;
+  s.fastest_body_speed = 0.0;
+  for (dBodyID b : o.bodies) s.fastest_body_speed = std::max(s.fastest_body_speed, ToEigen(dBodyGetLinearVel(b)).norm());
+  s.energy = energy();
+  s.leg_spring_energy = o.knee[0].Energy() + o.knee[1].Energy();
+  const double dtheta = s.inter_leg_angle - spec_.hip_rest;
+  s.hip_spring_energy = 0.5 * spec_.hip_stiffness * dtheta * dtheta;
+}
+
 void Simulation::Sense() {
   Ode& o = *ode_;
   const double h = spec_.time_step;
@@ -411,17 +415,19 @@ void Simulation::Sense() {
   for (int f = 0; f < 2; ++f) {
     const Foot foot = static_cast<Foot>(f);
     if (o.touch[f].Update(h, o.foot_force[f], height[f])) {
-      events_.push_back({SimEvent::Kind::kTouchdown, foot});
+      snapshot_.events.push_back({SimEvent::Kind::kTouchdown, foot});
       counter_.OnTouchdown(foot);
       if (foot == counter_.foot_a()) section_.push_back(SectionNow());
     }
   }
   if (auto ahead = o.pass.Update(FootPoint(Foot::kLeft).x(), FootPoint(Foot::kRight).x())) {
-    events_.push_back({SimEvent::Kind::kPass, *ahead});
+    snapshot_.events.push_back({SimEvent::Kind::kPass, *ahead});
     const int before = counter_.steps();
     counter_.OnPass(*ahead);
-    if (counter_.steps() != before) events_.push_back({SimEvent::Kind::kStep, counter_.foot_a()});
+    if (counter_.steps() != before) snapshot_.events.push_back({SimEvent::Kind::kStep, counter_.foot_a()});
   }
+  snapshot_.steps = counter_.steps();
+  for (int f = 0; f < 2; ++f) snapshot_.feet[f].down = o.touch[f].down();
 
   if (std::max(foot_l, foot_r) > torso.position.z()) {
     Die(DeathReason::kLegAboveTorso);

@@ -13,52 +13,13 @@
 #include <Eigen/Geometry>
 
 #include "core/config.hpp"
+#include "sim/body_model.hpp"
 #include "sim/evaluation.hpp"
+#include "sim/snapshot.hpp"
 #include "sim/step_counter.hpp"
 #include "sim/walker_spec.hpp"
 
 namespace pdw {
-
-/// The rigid bodies, in the order used by trajectories.
-enum class Part : int { kTorso, kUpperLeft, kLowerLeft, kUpperRight, kLowerRight, kCount };
-inline constexpr int kPartCount = static_cast<int>(Part::kCount);
-std::string_view ToString(Part p);
-
-enum class GeomRole { kTorso, kUpperLeg, kLowerLeg, kFoot, kArm };
-std::string_view ToString(GeomRole r);
-
-enum class Side { kCentre, kLeft, kRight };
-std::string_view ToString(Side s);
-
-/// A collision shape, fixed to one body. Renderers draw exactly these.
-struct GeomInfo {
-  enum class Shape { kBox, kCapsule, kSphere } shape;
-  GeomRole role;
-  Side side;                   ///< which side of the body it is on (an arm is on the side opposite its leg)
-  Part part;                   ///< the body it is fixed to
-  Eigen::Vector3d size;        ///< box: edge lengths; capsule: (radius, length, 0); sphere: (radius, 0, 0) (unit: m)
-  Eigen::Vector3d offset;      ///< position in the body frame (unit: m)
-  Eigen::Quaterniond rotation; ///< orientation in the body frame; a capsule's axis is its local z
-};
-std::string_view ToString(GeomInfo::Shape s);
-
-struct EnergyTerms {
-  double kinetic = 0;    ///< (unit: J)
-  double potential = 0;  ///< gravitational, zero at the slope's origin (unit: J)
-  double elastic = 0;    ///< leg springs, hip spring and contact springs (unit: J)
-  double Total() const { return kinetic + potential + elastic; }
-};
-
-struct Pose {
-  Eigen::Vector3d position;     ///< centre of mass, slope frame (unit: m)
-  Eigen::Quaterniond rotation;  ///< body to slope frame
-};
-
-/// Something that happened during the last Step().
-struct SimEvent {
-  enum class Kind { kTouchdown, kPass, kStep } kind;
-  Foot foot;  ///< the foot that touched, that passed, or (kStep) foot A
-};
 
 class Simulation {
  public:
@@ -87,7 +48,9 @@ class Simulation {
   /// Contact points with the incline found in the last step (unit: m).
   const std::vector<Eigen::Vector3d>& contacts() const { return contact_points_; }
   /// Events of the last Step().
-  const std::vector<SimEvent>& events() const { return events_; }
+  const std::vector<SimEvent>& events() const { return snapshot_.events; }
+  /// What the sensors read after the last Step() (after construction: the start).
+  const StepSnapshot& snapshot() const { return snapshot_; }
   /// Angle between the legs, left leg forward positive (unit: rad).
   double InterLegAngle() const;
   /// Position of each foot's reference point (sphere centre, or lower leg's end cap centre).
@@ -104,6 +67,7 @@ class Simulation {
   struct Ode;
   void Build();
   void Collide();
+  void ReadSnapshot(bool airborne);
   void Sense();
   std::optional<DeathReason> NumericalFailure() const;
   SectionState SectionNow() const;
@@ -119,7 +83,7 @@ class Simulation {
   double time_ = 0.0;
   long long tick_ = 0;
   StepCounter counter_;
-  std::vector<SimEvent> events_;
+  StepSnapshot snapshot_;
   std::vector<Eigen::Vector3d> contact_points_;
   std::vector<SectionState> section_;  // the walker at each touchdown of foot A
 
