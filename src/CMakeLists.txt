@@ -12,6 +12,9 @@ add_library(pdw_core
   sim/foot_sensor.cpp
   sim/evaluation.cpp
   sim/body_model.cpp
+  sim/body_layout.cpp
+  sim/ode_walker.cpp
+  sim/metrics.cpp
   sim/simulation.cpp
   sim/evaluate.cpp
   sim/trajectory.cpp

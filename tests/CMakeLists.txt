@@ -14,6 +14,9 @@ add_executable(core_tests
   sim/springs_test.cpp
   sim/rimless_wheel_test.cpp
   sim/simulation_test.cpp
+  sim/sim_state_test.cpp
+  sim/body_layout_test.cpp
+  sim/metrics_test.cpp
   sim/trajectory_test.cpp
   cli/simulate_command_test.cpp
   evo/operators_test.cpp

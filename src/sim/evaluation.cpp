@@ -53,6 +53,7 @@ nlohmann::json ToJson(const Evaluation& e) {
       {"death_reason", std::string(ToString(e.death))},
       {"energy", {{"initial", e.energy.initial}, {"final", e.energy.final}, {"max_rise", e.energy.max_rise}}},
       {"engine_messages", e.engine_messages},
+      {"contacts_dropped", e.contacts_dropped},
       {"limit_cycle", ToJson(e.limit_cycle)},
   };
 }
@@ -85,6 +86,7 @@ Evaluation EvaluationFromJson(const nlohmann::json& j) {
   e.energy.final = j.at("energy").at("final").get<double>();
   e.energy.max_rise = j.at("energy").at("max_rise").get<double>();
   e.engine_messages = j.value("engine_messages", 0);
+  e.contacts_dropped = j.value("contacts_dropped", 0);
   if (j.contains("limit_cycle")) e.limit_cycle = LimitCycleFromJson(j.at("limit_cycle"));
   return e;
 }

@@ -47,6 +47,7 @@ struct Evaluation {
   DeathReason death = DeathReason::kTimeout;
   EnergyBudget energy;
   int engine_messages = 0;   ///< ODE warnings/messages raised during the run (should be 0)
+  int contacts_dropped = 0;  ///< contact points that did not fit the contact buffers (should be 0)
   LimitCycle limit_cycle;    ///< the Poincaré section at foot A's touchdowns (sim/limit_cycle.hpp)
 };
 

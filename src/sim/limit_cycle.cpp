@@ -1,5 +1,6 @@
 #include "sim/limit_cycle.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -14,6 +15,15 @@ double Distance(const SectionState& a, const SectionState& b) {
   return std::sqrt(d);
 }
 }  // namespace
+
+SectionState SectionOf(const StepSnapshot& s, double l, double gravity) {
+  const double g = std::max(gravity, 1e-9);
+  const double rate = std::sqrt(g / l);
+  const Eigen::Vector3d lateral = s.torso.rotation * Eigen::Vector3d::UnitY();
+  return {s.torso.position.z() / l, s.torso_velocity.x() / std::sqrt(g * l), s.inter_leg_angle,
+          s.inter_leg_rate / rate, std::asin(std::clamp(lateral.z(), -1.0, 1.0)),
+          s.torso_angular_velocity.x() / rate};
+}
 
 double PeriodError(const LimitCycle& c) {
   for (std::size_t i = 0; i < kPeriods.size(); ++i) {

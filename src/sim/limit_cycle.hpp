@@ -9,6 +9,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "sim/snapshot.hpp"
+
 namespace pdw {
 
 /// The walker's state at one crossing, each component made dimensionless (see Simulation):
@@ -22,6 +24,10 @@ struct LimitCycle {
   std::array<double, 3> return_error{};  ///< mean |s(k+p) - s(k)| over the later half, for p = 1, 2, 4 (-1: too few crossings)
   bool periodic = false;      ///< return_error of `period` within the tolerance
 };
+
+/// The section state of the body in `s`, made dimensionless with the leg length `l` (unit: m) and
+/// `gravity` (unit: m s^-2).
+SectionState SectionOf(const StepSnapshot& s, double l, double gravity);
 
 /// The return error of the cycle's own period; -1 when there is no period (too few crossings).
 double PeriodError(const LimitCycle& c);

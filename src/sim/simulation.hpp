@@ -1,30 +1,49 @@
 #pragma once
-// One walker on the incline: owns the ODE world built from a WalkerSpec, steps it at a fixed time
-// step, watches the feet, counts steps, applies the death rules and accumulates the metrics.
+// One walker on the incline. A Simulation lays out the body from its WalkerSpec (sim/body_layout),
+// builds it in ODE (sim/ode_walker), and after every fixed time step reads one StepSnapshot that feeds
+// the senses (sim/foot_sensor: touchdowns, passes, the Fig. 6 counter), the metrics (sim/metrics),
+// the Poincaré section (sim/limit_cycle) and the death rules. Its whole dynamic state can be saved and
+// set back exactly (SaveState / RestoreState), which the gait analysis uses to re-simulate from a
+// point of the section.
 // Not thread-safe; independent Simulations may run on different threads at once.
 
-#include <array>
 #include <memory>
 #include <optional>
-#include <string>
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "core/config.hpp"
 #include "sim/body_model.hpp"
 #include "sim/evaluation.hpp"
+#include "sim/foot_sensor.hpp"
+#include "sim/limit_cycle.hpp"
+#include "sim/metrics.hpp"
+#include "sim/ode_walker.hpp"
 #include "sim/snapshot.hpp"
-#include "sim/step_counter.hpp"
 #include "sim/walker_spec.hpp"
 
 namespace pdw {
 
+/// Everything of a simulation that changes as it runs, by value: the ODE bodies, time, the senses,
+/// the metrics, the section crossings and whether it is alive. Restoring it into a Simulation of
+/// the same spec and SimulationDef continues bitwise as the saved one did.
+struct SimState {
+  OdeBodiesState bodies;
+  long long tick = 0;
+  bool alive = true;
+  DeathReason death = DeathReason::kTimeout;
+  double stall_clock = 0.0;  ///< time at rest so far (unit: s)
+  FootSensors sensors;
+  MetricsAccumulator metrics;
+  std::vector<SectionState> section;  ///< the walker at each touchdown of foot A
+  StepSnapshot snapshot;
+  int contacts_dropped = 0;
+};
+
 class Simulation {
  public:
   Simulation(const WalkerSpec& spec, const SimulationDef& def);
-  ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
@@ -36,66 +55,52 @@ class Simulation {
   /// rules. The floor that bench/sim_bench.cpp compares Step() against.
   void StepPhysicsOnly();
 
-  bool alive() const { return alive_; }
-  double time() const { return time_; }
-  DeathReason death() const { return death_; }
-  int steps() const { return counter_.steps(); }
+  bool alive() const { return state_.alive; }
+  double time() const { return static_cast<double>(state_.tick) * spec_.time_step; }
+  DeathReason death() const { return state_.death; }
+  int steps() const { return state_.sensors.counter().steps(); }
 
-  const std::vector<GeomInfo>& geoms() const { return geoms_; }
-  Pose pose(Part p) const;
+  const std::vector<GeomInfo>& geoms() const { return ode_->geoms(); }
+  Pose pose(Part p) const { return ode_->pose(p); }
   /// Energy of the current state (contact springs as of the last collision pass).
-  EnergyTerms energy() const;
+  EnergyTerms energy() const { return ode_->Energy(); }
   /// Contact points with the incline found in the last step (unit: m).
-  const std::vector<Eigen::Vector3d>& contacts() const { return contact_points_; }
+  const std::vector<Eigen::Vector3d>& contacts() const { return ode_->contacts().points; }
   /// Events of the last Step().
-  const std::vector<SimEvent>& events() const { return snapshot_.events; }
+  const std::vector<SimEvent>& events() const { return state_.snapshot.events; }
   /// What the sensors read after the last Step() (after construction: the start).
-  const StepSnapshot& snapshot() const { return snapshot_; }
+  const StepSnapshot& snapshot() const { return state_.snapshot; }
   /// Angle between the legs, left leg forward positive (unit: rad).
-  double InterLegAngle() const;
+  double InterLegAngle() const { return ode_->InterLegAngle(); }
   /// Position of each foot's reference point (sphere centre, or lower leg's end cap centre).
-  Eigen::Vector3d FootPoint(Foot f) const;
+  Eigen::Vector3d FootPoint(Foot f) const { return ode_->FootPoint(f); }
   /// Height of each leg's lowest point above the incline (unit: m).
-  double FootHeight(Foot f) const;
+  double FootHeight(Foot f) const { return ode_->FootHeight(f); }
 
   /// The metrics so far, with fitness and energy budget.
   Evaluation Result(const FitnessDef& fitness) const;
 
+  /// The whole dynamic state. NOTE: not const: ODE renormalises a quaternion when it is set, so
+  /// saving sets the saved orientations back on this world (a change in the last bit at most);
+  /// from then on this simulation and any restored from the state run bitwise alike.
+  SimState SaveState();
+  /// The rigid bodies' state as it is now (no side effect; for comparisons).
+  OdeBodiesState bodies() const { return ode_->ReadBodies(); }
+  /// Sets the state saved from a Simulation of the same spec and def.
+  void RestoreState(const SimState& state);
+
   const WalkerSpec& spec() const { return spec_; }
 
  private:
-  struct Ode;
-  void Build();
-  void Collide();
   void ReadSnapshot(bool airborne);
   void Sense();
   std::optional<DeathReason> NumericalFailure() const;
-  SectionState SectionNow() const;
   void Die(DeathReason r);
 
   WalkerSpec spec_;
   SimulationDef def_;
-  std::unique_ptr<Ode> ode_;
-  std::vector<GeomInfo> geoms_;
-
-  bool alive_ = true;
-  DeathReason death_ = DeathReason::kTimeout;
-  double time_ = 0.0;
-  long long tick_ = 0;
-  StepCounter counter_;
-  StepSnapshot snapshot_;
-  std::vector<Eigen::Vector3d> contact_points_;
-  std::vector<SectionState> section_;  // the walker at each touchdown of foot A
-
-  // Accumulated metrics.
-  double torso_x0_ = 0.0;
-  double hip_integral_ = 0.0;
-  double roll_integral_ = 0.0;
-  double flight_time_ = 0.0;
-  double stall_clock_ = 0.0;
-  double initial_energy_ = 0.0;
-  double last_energy_ = 0.0;
-  double max_rise_ = 0.0;
+  std::unique_ptr<OdeWalker> ode_;
+  SimState state_;  // its `bodies` is filled only by SaveState: the live bodies are in ode_
   int messages_at_start_ = 0;
 };
 

@@ -6,6 +6,7 @@
 
 #include "core/config.hpp"
 #include "core/genome.hpp"
+#include "sim/evaluate.hpp"
 #include "sim/walker_spec.hpp"
 
 namespace pdw::testing_support {
@@ -16,13 +17,13 @@ inline Config ReferenceConfig() { return LoadConfig(SourcePath("configs/referenc
 inline Genome ReferenceGenome(const Config& c) { return LoadGenome(SourcePath("configs/genomes/reference.json"), c); }
 inline WalkerSpec ReferenceSpec() {
   const Config c = ReferenceConfig();
-  return MakeWalkerSpec(ReferenceGenome(c), c);
+  return SpecFor(ReferenceGenome(c), c);
 }
 
 inline Config RunnerConfig() { return LoadConfig(SourcePath("configs/runner.yaml")); }
 inline WalkerSpec RunnerSpec() {
   const Config c = RunnerConfig();
-  return MakeWalkerSpec(LoadGenome(SourcePath("configs/genomes/runner.json"), c), c);
+  return SpecFor(LoadGenome(SourcePath("configs/genomes/runner.json"), c), c);
 }
 
 /// A genome drawn uniformly from the config's ranges, from raw engine bits (the same on every

@@ -1,0 +1,258 @@
+#include "sim/ode_walker.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace pdw {
+
+using Eigen::Matrix3d;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+namespace {
+
+// Joint error correction: ERP 0.2 is ODE's default; a tiny CFM keeps the direct solver regular.
+constexpr double kJointErp = 0.2;
+constexpr double kJointCfm = 1e-10;
+
+}  // namespace
+
+OdeWalker::OdeWalker(const BodyLayout& layout, const WalkerSpec& s) : spec_(s) {
+  world_ = std::make_unique<OdeWorld>();
+  dWorldID w = world_->get();
+  dWorldSetGravity(w, s.gravity * std::sin(s.slope), 0.0, -s.gravity * std::cos(s.slope));
+  dWorldSetERP(w, kJointErp);
+  dWorldSetCFM(w, kJointCfm);
+  contact_group_.reset(dJointGroupCreate(0));
+  plane_.reset(dCreatePlane(nullptr, 0, 0, 1, 0));
+  surface_ = MakeSurface({s.friction, s.contact_stiffness, s.contact_damping, s.time_step});
+
+  // Bodies: ODE wants the body origin at the centre of mass, so each part's shapes are offset from it.
+  for (int i = 0; i < kPartCount; ++i) {
+    const PartLayout& p = layout.parts[i];
+    dBodyID b = dBodyCreate(w);
+    bodies_[i] = b;
+    dMass mass;
+    dMassSetZero(&mass);
+    mass.mass = p.mass;
+    ToOde(p.inertia, mass.I);
+    dBodySetMass(b, &mass);
+    const Vector3d pos = p.Com();
+    dBodySetPosition(b, pos.x(), pos.y(), pos.z());
+    dMatrix3 r;
+    ToOde(p.frame, r);
+    dBodySetRotation(b, r);
+
+    for (const PieceLayout& piece : p.pieces) {
+      dGeomID g = nullptr;
+      switch (piece.shape) {
+        case GeomInfo::Shape::kBox: g = dCreateBox(nullptr, piece.size.x(), piece.size.y(), piece.size.z()); break;
+        case GeomInfo::Shape::kCapsule: g = dCreateCapsule(nullptr, piece.size.x(), piece.size.y()); break;
+        case GeomInfo::Shape::kSphere: g = dCreateSphere(nullptr, piece.size.x()); break;
+      }
+      dGeomSetBody(g, b);
+      const Vector3d off = piece.centre - p.com_local;
+      dGeomSetOffsetPosition(g, off.x(), off.y(), off.z());
+      ode_geoms_.emplace_back(g);
+      geoms_.push_back({piece.shape, piece.role, piece.side, static_cast<Part>(i), piece.size, off,
+                        Quaterniond::Identity()});
+    }
+    dBodySetLinearVel(b, p.velocity.x(), p.velocity.y(), p.velocity.z());
+    dBodySetAngularVel(b, p.angular_velocity.x(), p.angular_velocity.y(), p.angular_velocity.z());
+  }
+
+  const Vector3d& axis = layout.hip_axis;
+  dBodyID torso = bodies_[static_cast<int>(Part::kTorso)];
+  dBodyID ul = bodies_[static_cast<int>(Part::kUpperLeft)], ll = bodies_[static_cast<int>(Part::kLowerLeft)];
+  dBodyID ur = bodies_[static_cast<int>(Part::kUpperRight)], lr = bodies_[static_cast<int>(Part::kLowerRight)];
+  hip_torso_ = dJointCreateHinge(w, nullptr);
+  dJointAttach(hip_torso_, ul, torso);
+  dJointSetHingeAnchor(hip_torso_, layout.hip_point[0].x(), layout.hip_point[0].y(), layout.hip_point[0].z());
+  dJointSetHingeAxis(hip_torso_, axis.x(), axis.y(), axis.z());
+  // NOTE: the right leg hangs from the left leg, not from the torso. Both legs still turn about the
+  // one hip axis, but the angle between them is now one joint's angle, whose stop carries the hip
+  // spring implicitly. Two hinges to the torso plus a spring would need an explicit torque.
+  hip_split_ = dJointCreateHinge(w, nullptr);
+  dJointAttach(hip_split_, ul, ur);
+  dJointSetHingeAnchor(hip_split_, layout.hip_point[1].x(), layout.hip_point[1].y(), layout.hip_point[1].z());
+  dJointSetHingeAxis(hip_split_, axis.x(), axis.y(), axis.z());
+  // The hinge reads 0 now, and grows as the left leg turns positively about +y relative to the
+  // right, which closes the split: InterLegAngle = split0 - hinge angle.
+  hip_angle_offset_ = s.split0;
+  SetHingeSpring(hip_split_, s.hip_stiffness, s.hip_damping, hip_angle_offset_ - s.hip_rest, s.time_step);
+
+  for (int leg = 0; leg < 2; ++leg) {
+    dJointID j = dJointCreateSlider(w, nullptr);
+    dJointAttach(j, leg == 0 ? ul : ur, leg == 0 ? ll : lr);
+    const Vector3d up = layout.leg_frame[leg].col(2);  // from foot to hip: extension is positive
+    dJointSetSliderAxis(j, up.x(), up.y(), up.z());
+    knee_[leg] = SliderSpring(j, s.leg_stiffness, s.leg_damping, s.leg_compression_max, s.leg_extension_max, s.time_step);
+  }
+}
+
+OdeWalker::~OdeWalker() {
+  // Joints and bodies belong to the world; geoms must go before it (they hold body pointers).
+  ode_geoms_.clear();
+  plane_.reset();
+  contact_group_.reset();
+  world_.reset();
+}
+
+const ContactPass& OdeWalker::Collide() {
+  dJointGroupEmpty(contact_group_.get());
+  made_.clear();
+  pass_ = ContactPass{};
+  dContactGeom buf[kMaxContactsPerShape];
+  for (std::size_t gi = 0; gi < ode_geoms_.size(); ++gi) {
+    const int n = dCollide(ode_geoms_[gi].get(), plane_.get(), kMaxContactsPerShape, buf, sizeof(dContactGeom));
+    if (n == 0) continue;
+    const GeomInfo& info = geoms_[gi];
+    pass_.any = true;
+    if (info.role == GeomRole::kTorso || info.role == GeomRole::kUpperLeg || info.role == GeomRole::kArm) {
+      if (!pass_.forbidden) pass_.forbidden_role = info.role;
+      pass_.forbidden = true;
+    }
+    const int foot = (info.role == GeomRole::kLowerLeg || info.role == GeomRole::kFoot)
+                         ? (info.part == Part::kLowerLeft ? 0 : 1)
+                         : -1;
+    // NOTE: ODE's primitive-plane colliders report at most their own number of points (a box 4, a
+    // capsule 2, a sphere 1) so the per-shape buffer cannot overflow; the body's buffer can.
+    for (int k = 0; k < n; ++k) {
+      if (static_cast<int>(made_.size()) >= kMaxContacts) {
+        ++pass_.dropped;
+        continue;
+      }
+      dContact c{};
+      c.surface = surface_;
+      c.geom = buf[k];
+      dJointID j = dJointCreateContact(world_->get(), contact_group_.get(), &c);
+      dJointAttach(j, dGeomGetBody(buf[k].g1), dGeomGetBody(buf[k].g2));
+      dJointSetFeedback(j, &feedback_[made_.size()]);
+      made_.push_back({foot, buf[k].depth});
+      pass_.points.push_back(ToEigen(buf[k].pos));
+      if (foot >= 0) {
+        dVector3 v;
+        dBodyGetPointVel(dGeomGetBody(buf[k].g1), buf[k].pos[0], buf[k].pos[1], buf[k].pos[2], v);
+        pass_.foot_slip_sum[foot] += std::hypot(v[0], v[1]);
+        ++pass_.foot_contacts[foot];
+      }
+    }
+  }
+  return pass_;
+}
+
+void OdeWalker::Step() {
+  for (SliderSpring& k : knee_) k.BeforeStep();
+  dWorldStep(world_->get(), spec_.time_step);
+  foot_load_ = {0.0, 0.0};
+  for (std::size_t k = 0; k < made_.size(); ++k) {
+    if (made_[k].foot < 0) continue;
+    // The contact normal is the plane's +z; f1 is the force on the foot's body.
+    foot_load_[made_[k].foot] += std::max(0.0, feedback_[k].f1[2]);
+  }
+}
+
+Pose OdeWalker::pose(Part p) const {
+  dBodyID b = bodies_[static_cast<int>(p)];
+  return {ToEigen(dBodyGetPosition(b)), QuaternionOf(b)};
+}
+Vector3d OdeWalker::linear_velocity(Part p) const { return ToEigen(dBodyGetLinearVel(bodies_[static_cast<int>(p)])); }
+Vector3d OdeWalker::angular_velocity(Part p) const { return ToEigen(dBodyGetAngularVel(bodies_[static_cast<int>(p)])); }
+
+double OdeWalker::InterLegAngle() const { return hip_angle_offset_ - dJointGetHingeAngle(hip_split_); }
+// NOTE: the hinge angle grows as the split closes (see the constructor), hence the minus sign.
+double OdeWalker::InterLegRate() const { return -dJointGetHingeAngleRate(hip_split_); }
+
+Vector3d OdeWalker::FootPoint(Foot f) const {
+  const Part part = f == Foot::kLeft ? Part::kLowerLeft : Part::kLowerRight;
+  dBodyID b = bodies_[static_cast<int>(part)];
+  // The foot geom (when present) follows the lower capsule in geoms_, for the same part.
+  for (std::size_t gi = 0; gi < geoms_.size(); ++gi) {
+    const GeomInfo& g = geoms_[gi];
+    if (g.part != part) continue;
+    if (spec_.feet && g.role == GeomRole::kFoot) return ToEigen(dGeomGetPosition(ode_geoms_[gi].get()));
+    if (!spec_.feet && g.role == GeomRole::kLowerLeg) {
+      const Vector3d axis = RotationOf(b).col(2);
+      return ToEigen(dGeomGetPosition(ode_geoms_[gi].get())) - axis * (0.5 * spec_.lower.length);
+    }
+  }
+  assert(false && "every lower leg has a ground geom");
+  return Vector3d::Zero();
+}
+
+double OdeWalker::FootHeight(Foot f) const {
+  const Part part = f == Foot::kLeft ? Part::kLowerLeft : Part::kLowerRight;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t gi = 0; gi < geoms_.size(); ++gi) {
+    const GeomInfo& g = geoms_[gi];
+    if (g.part != part) continue;
+    dGeomID geom = ode_geoms_[gi].get();
+    lowest = std::min(lowest, LowestPointOf(g.shape, g.size, ToEigen(dGeomGetPosition(geom)),
+                                            Matrix3FromOde(dGeomGetRotation(geom))));
+  }
+  return lowest;
+}
+
+EnergyTerms OdeWalker::Energy() const {
+  EnergyTerms e;
+  dVector3 grav;
+  dWorldGetGravity(world_->get(), grav);
+  const Vector3d gv = ToEigen(grav);
+  for (dBodyID b : bodies_) {
+    dMass m;
+    dBodyGetMass(b, &m);
+    const Vector3d v = ToEigen(dBodyGetLinearVel(b));
+    const Vector3d w = ToEigen(dBodyGetAngularVel(b));
+    const Matrix3d r = RotationOf(b);
+    const Matrix3d inertia = Matrix3FromOde(m.I);
+    const Vector3d wb = r.transpose() * w;
+    e.kinetic += 0.5 * m.mass * v.squaredNorm() + 0.5 * wb.dot(inertia * wb);
+    e.potential -= m.mass * gv.dot(ToEigen(dBodyGetPosition(b)));
+  }
+  for (const SliderSpring& k : knee_) e.elastic += k.Energy();
+  const double dtheta = InterLegAngle() - spec_.hip_rest;
+  e.elastic += 0.5 * spec_.hip_stiffness * dtheta * dtheta;
+  for (const Made& c : made_) e.elastic += 0.5 * spec_.contact_stiffness * c.depth * c.depth;
+  return e;
+}
+
+double OdeWalker::FastestLinear() const {
+  double fastest = 0.0;
+  for (dBodyID b : bodies_) fastest = std::max(fastest, ToEigen(dBodyGetLinearVel(b)).norm());
+  return fastest;
+}
+
+OdeBodiesState OdeWalker::ReadBodies() const {
+  OdeBodiesState s;
+  for (int i = 0; i < kPartCount; ++i) {
+    dBodyID b = bodies_[i];
+    OdeBodiesState::Body& out = s.bodies[i];
+    std::memcpy(out.position.data(), dBodyGetPosition(b), sizeof(double) * 3);
+    std::memcpy(out.quaternion.data(), dBodyGetQuaternion(b), sizeof(double) * 4);
+    std::memcpy(out.linear_velocity.data(), dBodyGetLinearVel(b), sizeof(double) * 3);
+    std::memcpy(out.angular_velocity.data(), dBodyGetAngularVel(b), sizeof(double) * 3);
+  }
+  return s;
+}
+
+OdeBodiesState OdeWalker::SaveBodies() {
+  const OdeBodiesState s = ReadBodies();
+  RestoreBodies(s);  // see the NOTE in the header: this world now is exactly what a restore gives
+  return s;
+}
+
+void OdeWalker::RestoreBodies(const OdeBodiesState& s) {
+  for (int i = 0; i < kPartCount; ++i) {
+    dBodyID b = bodies_[i];
+    const OdeBodiesState::Body& in = s.bodies[i];
+    dBodySetPosition(b, in.position[0], in.position[1], in.position[2]);
+    dBodySetQuaternion(b, in.quaternion.data());
+    dBodySetLinearVel(b, in.linear_velocity[0], in.linear_velocity[1], in.linear_velocity[2]);
+    dBodySetAngularVel(b, in.angular_velocity[0], in.angular_velocity[1], in.angular_velocity[2]);
+  }
+}
+
+}  // namespace pdw

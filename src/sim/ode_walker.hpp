@@ -1,0 +1,118 @@
+#pragma once
+// The thin ODE side of a walker: builds the ODE world, bodies, geoms and joints from a BodyLayout one
+// to one, collides the shapes with the incline, steps, and reads the raw state back. No sensing,
+// metrics or death rules (sim/simulation.* does those). Not thread-safe; one per Simulation.
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <ode/ode.h>
+
+#include "sim/body_layout.hpp"
+#include "sim/ode_support.hpp"
+#include "sim/springs.hpp"
+#include "sim/step_counter.hpp"
+#include "sim/walker_spec.hpp"
+
+namespace pdw {
+
+/// The incline contacts of one collision pass.
+struct ContactPass {
+  bool any = false;                 ///< any shape touches the incline
+  bool forbidden = false;           ///< the torso, an upper leg or an arm touches it
+  GeomRole forbidden_role = GeomRole::kTorso;  ///< the first forbidden shape found
+  std::array<int, 2> foot_contacts{};          ///< contact points on each lower leg, by Foot
+  std::array<double, 2> foot_slip_sum{};       ///< summed tangential speed at those points (unit: m s^-1)
+  std::vector<Eigen::Vector3d> points;         ///< every contact point (unit: m)
+  /// Contact points that did not fit the buffers and were dropped (a shape can make at most
+  /// kMaxContactsPerShape, the body kMaxContacts). Should be 0; counted so it is never silent.
+  int dropped = 0;
+};
+
+/// The dynamic state of the ODE bodies, exactly: ODE keeps nothing else between steps (joint stops
+/// and contacts are recomputed from positions every step).
+struct OdeBodiesState {
+  struct Body {
+    std::array<double, 3> position;
+    std::array<double, 4> quaternion;  ///< (w, x, y, z), as ODE keeps it
+    std::array<double, 3> linear_velocity;
+    std::array<double, 3> angular_velocity;
+    bool operator==(const Body&) const = default;
+  };
+  std::array<Body, kPartCount> bodies;
+  bool operator==(const OdeBodiesState&) const = default;
+};
+
+class OdeWalker {
+ public:
+  /// Most contact points ODE may report for one shape against the plane in one pass.
+  static constexpr int kMaxContactsPerShape = 8;
+  /// Most contact joints for the whole body in one step (feedback buffers are this long).
+  static constexpr int kMaxContacts = 96;
+
+  OdeWalker(const BodyLayout& layout, const WalkerSpec& spec);
+  ~OdeWalker();
+  OdeWalker(const OdeWalker&) = delete;
+  OdeWalker& operator=(const OdeWalker&) = delete;
+
+  /// The shapes, in build order; parallel to the ODE geoms.
+  const std::vector<GeomInfo>& geoms() const { return geoms_; }
+
+  /// Collides every shape with the incline and makes this step's contact joints.
+  const ContactPass& Collide();
+  const ContactPass& contacts() const { return pass_; }
+  /// Springs, then one dWorldStep of spec.time_step; then reads the feet's loads from the contacts.
+  void Step();
+  /// Normal force the incline put on each lower leg during the last Step() (unit: N), by Foot.
+  const std::array<double, 2>& foot_load() const { return foot_load_; }
+
+  Pose pose(Part p) const;
+  Eigen::Vector3d linear_velocity(Part p) const;
+  Eigen::Vector3d angular_velocity(Part p) const;
+  /// Angle between the legs, left leg forward positive (unit: rad), and its rate (unit: rad s^-1).
+  double InterLegAngle() const;
+  double InterLegRate() const;
+  /// Each leg spring's extension from rest (unit: m; negative is compression).
+  double LegExtension(Foot f) const { return knee_[static_cast<int>(f)].Extension(); }
+  double LegSpringEnergy() const { return knee_[0].Energy() + knee_[1].Energy(); }
+  /// Foot reference point: sphere centre, or the lower leg's end cap centre (unit: m).
+  Eigen::Vector3d FootPoint(Foot f) const;
+  /// Height of a leg's lowest point above the incline (unit: m).
+  double FootHeight(Foot f) const;
+  /// Energy of the current state (contact springs as of the last Collide()).
+  EnergyTerms Energy() const;
+  /// The largest linear speed of any rigid body (unit: m s^-1).
+  double FastestLinear() const;
+
+  /// The bodies' state as it is now.
+  OdeBodiesState ReadBodies() const;
+  /// Reads the bodies' state for a later restore. NOTE: setting a quaternion makes ODE renormalise it, which may move
+  /// its last bit; so Save first sets the saved quaternions back on this very world. After Save,
+  /// this world and any world restored from the saved state continue bitwise alike.
+  OdeBodiesState SaveBodies();
+  /// Sets every body's state; the caller then collides again before stepping.
+  void RestoreBodies(const OdeBodiesState& state);
+
+ private:
+  const WalkerSpec& spec_;
+  std::unique_ptr<OdeWorld> world_;
+  JointGroupPtr contact_group_;
+  GeomPtr plane_;
+  std::array<dBodyID, kPartCount> bodies_{};
+  std::vector<GeomPtr> ode_geoms_;  // parallel to geoms_
+  std::vector<GeomInfo> geoms_;
+  dJointID hip_torso_ = nullptr;  // torso - upper left, free
+  dJointID hip_split_ = nullptr;  // upper left - upper right, carries the hip spring
+  std::array<SliderSpring, 2> knee_{};  // upper - lower sliders, carry the leg springs
+  double hip_angle_offset_ = 0;  // InterLegAngle = offset - hinge angle
+  dSurfaceParameters surface_{};
+  std::array<dJointFeedback, kMaxContacts> feedback_{};
+  struct Made { int foot; double depth; };  // per contact joint: lower leg (Foot) or -1, depth
+  std::vector<Made> made_;
+  ContactPass pass_;
+  std::array<double, 2> foot_load_{};
+};
+
+}  // namespace pdw
