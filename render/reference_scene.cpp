@@ -58,8 +58,12 @@ Trajectory ReferenceWalk(double duration, double record_fps) {
     f.steps = static_cast<int>(std::floor(2 * kFreq * f.time));
     t.frames.push_back(std::move(f));
   }
-  t.result = {{"fitness", 12.5}, {"death_reason", "timeout"}, {"steps", t.frames.back().steps},
-              {"lifetime", duration}};
+  Evaluation result;
+  result.fitness = 12.5;
+  result.death = DeathReason::kTimeout;
+  result.steps = t.frames.back().steps;
+  result.lifetime = duration;
+  t.result = result;
   return t;
 }
 

@@ -29,16 +29,12 @@ std::vector<std::string> OverlayLines(const Trajectory& trajectory, double t, co
   std::string head = overlay.title;
   if (!overlay.generation.empty()) head += (head.empty() ? "" : " \u00b7 ") + std::string("generation ") + overlay.generation;
   if (!head.empty()) lines.push_back(head);
-  const nlohmann::json& r = trajectory.result;
-  if (r.is_object() && r.contains("fitness") && r["fitness"].is_number()) {
-    lines.push_back("fitness " + Format("%.4g", r["fitness"].get<double>()));
-  }
+  const std::optional<Evaluation>& r = trajectory.result;
+  if (r) lines.push_back("fitness " + Format("%.4g", r->fitness));
   const TrajectoryFrame& f = trajectory.frames[FrameIndexAt(trajectory, t)];
   lines.push_back("steps " + std::to_string(f.steps) + "   t = " + Format("%.2f s", t));
   const bool at_end = t >= trajectory.frames.back().time - 1e-9;
-  if (at_end && r.is_object() && r.contains("death_reason") && r["death_reason"].is_string()) {
-    lines.push_back("end: " + r["death_reason"].get<std::string>());
-  }
+  if (at_end && r) lines.push_back("end: " + std::string(ToString(r->death)));
   return lines;
 }
 

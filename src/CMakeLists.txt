@@ -18,6 +18,7 @@ add_library(pdw_core
   sim/simulation.cpp
   sim/evaluate.cpp
   sim/trajectory.cpp
+  sim/trajectory_recorder.cpp
   util/atomic_file.cpp
   evo/operators.cpp
   evo/population.cpp

@@ -18,7 +18,7 @@
 #include "render/png_io.hpp"
 #include "render/renderer.hpp"
 #include "sim/evaluate.hpp"
-#include "sim/trajectory.hpp"
+#include "sim/trajectory_recorder.hpp"
 
 namespace pdw::cli {
 
@@ -118,11 +118,11 @@ Genome BestOfGeneration(const std::string& csv, int generation, const Config& co
   return GenomeFromJson({{"genes", best_genes}}, config, csv + ":" + std::to_string(best_line));
 }
 
-Trajectory SimulateToTrajectory(const Genome& genome, const Config& config, const std::string& source) {
-  std::stringstream stream;
-  TrajectoryWriter writer(stream, config.simulation.record_fps);
-  Evaluate(genome, config, &writer);
-  return ReadTrajectory(stream, source);
+/// Simulates `genome` and records its life in memory: what evolution scored, drawn without a file.
+Trajectory SimulateToTrajectory(const Genome& genome, const Config& config) {
+  TrajectoryRecorder recorder(config.simulation.record_fps);
+  Evaluate(genome, config, &recorder);
+  return recorder.Take();
 }
 
 void Validate(const RenderOptions& o, bool video) {
@@ -159,7 +159,7 @@ int Run(const RenderOptions& o) {
     overlay.title = fs::path(o.trajectory).stem().string();
   } else if (!o.genome.empty()) {
     const Config config = LoadConfig(o.config);
-    trajectory = SimulateToTrajectory(LoadGenome(o.genome, config), config, o.genome);
+    trajectory = SimulateToTrajectory(LoadGenome(o.genome, config), config);
     overlay.title = fs::path(o.genome).stem().string();
   } else {
     const fs::path dir(o.run);
@@ -169,13 +169,12 @@ int Run(const RenderOptions& o) {
     // Replay from the run's own config, so the body lives the life it was scored on.
     const Config config = LoadConfig(config_path);
     if (o.generation >= 0) {
-      trajectory = SimulateToTrajectory(BestOfGeneration((dir / "individuals.csv").string(), o.generation, config), config,
-                                        (dir / "individuals.csv").string());
+      trajectory = SimulateToTrajectory(BestOfGeneration((dir / "individuals.csv").string(), o.generation, config), config);
       overlay.generation = std::to_string(o.generation);
     } else {
       const std::string champion = (dir / "champion.json").string();
       if (!fs::exists(champion)) ThrowInputError(champion, 0, "--champion", "missing: the run has no champion yet");
-      trajectory = SimulateToTrajectory(LoadGenome(champion, config), config, champion);
+      trajectory = SimulateToTrajectory(LoadGenome(champion, config), config);
       overlay.generation = "champion";
       // champion.json says where the champion was born ({"origin": {"generation": G}}), if it can.
       std::ifstream in(champion);

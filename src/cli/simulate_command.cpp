@@ -10,7 +10,7 @@
 #include "core/genome.hpp"
 #include "core/input_error.hpp"
 #include "sim/evaluate.hpp"
-#include "sim/trajectory.hpp"
+#include "sim/trajectory_recorder.hpp"
 #include "util/atomic_file.hpp"
 
 namespace pdw::cli {
@@ -33,7 +33,7 @@ void AddSimulateCommand(CLI::App& app, Action& action) {
       Evaluation result;
       if (!opt->trajectory.empty()) {
         AtomicFile file(opt->trajectory);
-        TrajectoryWriter writer(file.stream(), config.simulation.record_fps);
+        TrajectoryRecorder writer(config.simulation.record_fps, file.stream());
         result = Evaluate(genome, config, &writer);
         file.Commit();
       } else {
