@@ -31,9 +31,10 @@ elseif(PDW_SANITIZE STREQUAL "thread")
   target_link_options(pdw_options INTERFACE -fsanitize=thread)
 endif()
 
-add_subdirectory(src)
-add_subdirectory(render)  # pdw::render, and `pdw render` linked into pdw
-add_subdirectory(reports)
+add_subdirectory(src)      # pdw::core, pdw::model, pdw::sim, pdw::evo
+add_subdirectory(render)   # pdw::render (on pdw::model: recorded lives, never the simulation)
+add_subdirectory(reports)  # pdw::reports (on pdw::evo's run directory)
+add_subdirectory(src/cli)  # the pdw application
 
 if(PDW_BUILD_TESTS)
   enable_testing()

@@ -12,5 +12,5 @@ target_link_libraries(report_bench PRIVATE pdw::reports pdw::reports_synthetic b
 # Simulation step cost against a bare ODE loop, and evaluations per second by worker count
 # (docs/benchmarks.md, "## Simulation" and "## Evolution").
 add_executable(sim_bench sim_bench.cpp)
-target_link_libraries(sim_bench PRIVATE pdw::core benchmark::benchmark pdw_options)
+target_link_libraries(sim_bench PRIVATE pdw::evo benchmark::benchmark pdw_options)
 target_compile_definitions(sim_bench PRIVATE PDW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -30,8 +30,5 @@ add_library(pdw::render ALIAS pdw_render)
 target_include_directories(pdw_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(pdw_render PRIVATE PDW_FONT_FILE="${PDW_FONT_FILE}")
 target_link_libraries(pdw_render
-  PUBLIC pdw::core
+  PUBLIC pdw::model
   PRIVATE PkgConfig::OSMESA PkgConfig::PNG PkgConfig::FREETYPE PkgConfig::FFMPEG pdw_options)
-
-# The pdw executable gets `pdw render` (src/cli/render_command.cpp) through this link.
-target_link_libraries(pdw PRIVATE pdw_render)

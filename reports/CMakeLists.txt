@@ -10,7 +10,7 @@ add_library(pdw_reports
 add_library(pdw::reports ALIAS pdw_reports)
 # Headers are included as "reports/..." from the project root.
 target_include_directories(pdw_reports PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pdw_reports PUBLIC pdw::core PRIVATE nlohmann_json::nlohmann_json pdw_options)
+target_link_libraries(pdw_reports PUBLIC pdw::evo PRIVATE nlohmann_json::nlohmann_json pdw_options)
 
 # A synthetic run directory (any population x generations, deterministic), shared by the report tests
 # and the report benchmark.

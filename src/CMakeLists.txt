@@ -1,44 +1,52 @@
-# pdw::core: the gene table, configs, genomes and the ODE simulation. Everything else links it.
+# The libraries, one per layer, so that the linker enforces the layering the includes follow:
+#   pdw::core   gene table, configs, genomes, input errors, atomic files      (no physics)
+#   pdw::model  body model, Evaluation, limit cycle, trajectory files         (no ODE: render links this)
+#   pdw::sim    the ODE simulation and the one evaluation road (sim/evaluate)
+#   pdw::evo    the genetic algorithm, threaded evaluation, run directory
+# render/ and reports/ build on these; the `pdw` application (src/cli/) is the only target that
+# sees them all.
 add_library(pdw_core
   core/input_error.cpp
   core/genes.cpp
   core/config.cpp
   core/genome.cpp
+  util/atomic_file.cpp
+)
+add_library(pdw::core ALIAS pdw_core)
+target_include_directories(pdw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pdw_core PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp pdw_options)
+
+add_library(pdw_model
+  sim/body_model.cpp
+  sim/evaluation.cpp
+  sim/limit_cycle.cpp
+  sim/trajectory.cpp
+)
+add_library(pdw::model ALIAS pdw_model)
+target_link_libraries(pdw_model PUBLIC pdw::core Eigen3::Eigen PRIVATE pdw_options)
+
+add_library(pdw_sim
   sim/walker_spec.cpp
   sim/ode_support.cpp
   sim/springs.cpp
   sim/step_counter.cpp
-  sim/limit_cycle.cpp
   sim/foot_sensor.cpp
-  sim/evaluation.cpp
-  sim/body_model.cpp
   sim/body_layout.cpp
   sim/ode_walker.cpp
   sim/metrics.cpp
   sim/simulation.cpp
   sim/evaluate.cpp
-  sim/trajectory.cpp
   sim/trajectory_recorder.cpp
-  util/atomic_file.cpp
+)
+add_library(pdw::sim ALIAS pdw_sim)
+target_link_libraries(pdw_sim PUBLIC pdw::model PkgConfig::ODE PRIVATE pdw_options)
+
+add_library(pdw_evo
   evo/operators.cpp
   evo/population.cpp
   evo/evaluator.cpp
   evo/run_directory.cpp
   evo/evolution.cpp
 )
-add_library(pdw::core ALIAS pdw_core)
-target_include_directories(pdw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pdw_core
-  PUBLIC PkgConfig::ODE Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE yaml-cpp pdw_options)
-
-add_executable(pdw
-  cli/main.cpp
-  cli/simulate_command.cpp
-  cli/evolve_command.cpp
-  cli/render_command.cpp
-  cli/report_command.cpp
-)
-target_link_libraries(pdw PRIVATE pdw::core CLI11::CLI11 pdw_options)
-set_target_properties(pdw PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(pdw PRIVATE pdw::reports)  # pdw report (reports/)
+add_library(pdw::evo ALIAS pdw_evo)
+target_link_libraries(pdw_evo PUBLIC pdw::sim Threads::Threads PRIVATE pdw_options)

@@ -22,7 +22,7 @@ add_executable(core_tests
   evo/operators_test.cpp
   evo/evolution_test.cpp
 )
-target_link_libraries(core_tests PRIVATE pdw::core GTest::gtest pdw_options)
+target_link_libraries(core_tests PRIVATE pdw::evo GTest::gtest pdw_options)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(core_tests PRIVATE ${PDW_TEST_DEFINES})
 add_dependencies(core_tests pdw)

@@ -1,0 +1,12 @@
+# The `pdw` application: parses the command line and calls the libraries. The only target that
+# links render and reports beside the simulation and the evolution.
+add_executable(pdw
+  main.cpp
+  simulate_command.cpp
+  evolve_command.cpp
+  render_command.cpp
+  report_command.cpp
+)
+target_include_directories(pdw PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(pdw PRIVATE pdw::evo pdw::render pdw::reports CLI11::CLI11 pdw_options)
+set_target_properties(pdw PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
