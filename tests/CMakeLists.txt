@@ -19,8 +19,10 @@ add_executable(core_tests
   sim/metrics_test.cpp
   sim/trajectory_test.cpp
   cli/simulate_command_test.cpp
+  cli/fixed_genes_test.cpp
   evo/operators_test.cpp
   evo/evolution_test.cpp
+  evo/determinism_test.cpp
 )
 target_link_libraries(core_tests PRIVATE pdw::evo GTest::gtest pdw_options)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

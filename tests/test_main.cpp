@@ -7,10 +7,11 @@
 
 namespace {
 class FailOnEngineMessages : public testing::EmptyTestEventListener {
-  int before_ = 0;
-  void OnTestStart(const testing::TestInfo&) override { before_ = pdw::OdeMessageCount(); }
+  long long before_ = 0;
+  // Every thread counts: worker threads of an evaluation simulate too.
+  void OnTestStart(const testing::TestInfo&) override { before_ = pdw::OdeMessageCountAllThreads(); }
   void OnTestEnd(const testing::TestInfo&) override {
-    EXPECT_EQ(pdw::OdeMessageCount(), before_) << "ODE raised messages on the test thread";
+    EXPECT_EQ(pdw::OdeMessageCountAllThreads(), before_) << "ODE raised messages during this test";
   }
 };
 }  // namespace

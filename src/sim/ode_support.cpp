@@ -3,15 +3,18 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
+#include <atomic>
 #include <mutex>
 
 namespace pdw {
 namespace {
 
 thread_local int t_message_count = 0;
+std::atomic<long long> g_message_count{0};
 
 void OnMessage(int num, const char* msg, va_list ap) {
   ++t_message_count;
+  g_message_count.fetch_add(1, std::memory_order_relaxed);
   std::fprintf(stderr, "ODE message %d: ", num);
   std::vfprintf(stderr, msg, ap);
   std::fprintf(stderr, "\n");
@@ -50,6 +53,7 @@ void EnsureOdeForThisThread() {
 }
 
 int OdeMessageCount() { return t_message_count; }
+long long OdeMessageCountAllThreads() { return g_message_count.load(std::memory_order_relaxed); }
 
 OdeWorld::OdeWorld() {
   EnsureOdeForThisThread();

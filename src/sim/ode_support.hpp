@@ -24,6 +24,9 @@ void EnsureOdeForThisThread();
 /// Number of ODE messages (warnings) raised on this thread since it started. A run compares the
 /// count before and after; the test fixture fails on any.
 int OdeMessageCount();
+/// Number of ODE messages raised on every thread of the process since it started (worker threads
+/// included): what the test fixture checks.
+long long OdeMessageCountAllThreads();
 
 struct GeomDeleter { void operator()(dxGeom* g) const { dGeomDestroy(g); } };
 struct JointGroupDeleter { void operator()(dxJointGroup* g) const { dJointGroupDestroy(g); } };

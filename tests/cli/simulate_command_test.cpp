@@ -14,6 +14,7 @@
 #include <string>
 #include <unistd.h>
 #include <algorithm>
+#include <vector>
 
 namespace {
 
@@ -80,9 +81,23 @@ TEST(SimulateCommand, WritesATrajectoryOnlyWhenComplete) {
 TEST(Cli, HelpListsTheCommands) {
   const CommandResult r = Pdw("--help");
   EXPECT_EQ(r.code, 0);
-  EXPECT_NE(r.out.find("simulate"), std::string::npos);
-  EXPECT_EQ(Pdw("simulate --help").code, 0);
-  EXPECT_EQ(Pdw("").code, 2);
+  for (const char* command : {"simulate", "evolve", "render", "report"}) {
+    EXPECT_NE(r.out.find(command), std::string::npos) << command;
+  }
+  // Each command's help names its own options, and a command runs nothing when asked for help.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> options = {
+      {"simulate", {"--config", "--genome", "--json", "--trajectory"}},
+      {"evolve", {"--config", "--out", "--workers", "--resume"}},
+      {"render", {"--run", "--genome", "--trajectory", "--out", "--camera"}},
+      {"report", {"--out"}}};
+  for (const auto& [command, flags] : options) {
+    const CommandResult h = Pdw(command + " --help");
+    EXPECT_EQ(h.code, 0) << command;
+    for (const auto& flag : flags) EXPECT_NE(h.out.find(flag), std::string::npos) << command << " " << flag;
+  }
+  const CommandResult none = Pdw("");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.out.find("pdw --help"), std::string::npos) << "a bare pdw points to its help";
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -43,11 +44,18 @@ WalkerSpec AtRest() {
 }
 
 TEST(Simulation, BodyStartsRestingOnTheIncline) {
-  Simulation sim(AtRest(), ReferenceConfig().simulation);
-  const double lowest = std::min(sim.FootHeight(Foot::kLeft), sim.FootHeight(Foot::kRight));
-  EXPECT_NEAR(lowest, 0.0, 1e-12);  // touching, neither dropped nor intersecting
-  EXPECT_NEAR(sim.InterLegAngle(), sim.spec().split0, 1e-12);
-  EXPECT_NEAR(sim.energy().kinetic, 0.0, 1e-12);
+  // Resting, not dropped and not sunk in: it starts still, and over the first 20 ms (while it begins
+  // to tip) its feet settle into the soft contact by about weight / stiffness and never bounce off.
+  const WalkerSpec spec = AtRest();
+  Simulation sim(spec, ReferenceConfig().simulation);
+  EXPECT_NEAR(sim.InterLegAngle(), spec.split0, 1e-12);
+  EXPECT_EQ(sim.energy().kinetic, 0.0);
+  const double sink = spec.TotalMass() * spec.gravity / spec.contact_stiffness;
+  for (int i = 0; i < 20 && sim.Step(); ++i) {
+    const double lowest = std::min(sim.FootHeight(Foot::kLeft), sim.FootHeight(Foot::kRight));
+    EXPECT_LT(lowest, 1e-4) << "lifted off at t=" << sim.time();
+    EXPECT_GT(lowest, -3.0 * sink) << "sank in at t=" << sim.time();
+  }
 }
 
 TEST(Simulation, FreeBodyWithoutDampersKeepsItsEnergy) {
@@ -340,15 +348,26 @@ TEST(Fitness, GuardsZeroRollAndUphillTravel) {
   EXPECT_LT(Fitness(e, f), 0.0);  // kept negative; selection counts it as zero
 }
 
-TEST(Metrics, FroudeNumberUsesMeanSpeedAndLegLength) {
-  const Config c = ReferenceConfig();
-  const WalkerSpec spec = ReferenceSpec();
-  const Evaluation r = Simulate(spec, c);
-  ASSERT_GT(r.lifetime, 0);
-  const double v = r.distance / r.lifetime;
-  EXPECT_NEAR(r.froude, v * v / (spec.gravity * spec.LegLength()), 1e-12);
-  EXPECT_GE(r.flight_time, 0.0);
-  EXPECT_LE(r.flight_time, r.lifetime);
+TEST(Simulation, HalvingTheTimeStepShrinksTheEnergyError) {
+  // The free scissoring body of FreeBodyWithoutDampersKeepsItsEnergy loses energy only to the
+  // integrator (the implicit springs' numerical damping is of order omega h): at h, h/2 and h/4 the
+  // loss after 1 s must shrink about linearly. Observed ratios: about 0.5 each; required below 0.7.
+  std::array<double, 3> loss{};
+  for (int k = 0; k < 3; ++k) {
+    WalkerSpec s = FreeScissor();
+    s.time_step = 0.001 / (1 << k);
+    SimulationDef def;
+    def.max_time = 1.0;
+    def.stall_time = 0;
+    Simulation sim(s, def);
+    const double e0 = sim.energy().Total();
+    sim.Run();
+    ASSERT_EQ(sim.death(), DeathReason::kTimeout);
+    loss[k] = e0 - sim.energy().Total();
+    ASSERT_GT(loss[k], 0.0) << "h = " << s.time_step;
+  }
+  EXPECT_LT(loss[1], 0.7 * loss[0]) << loss[0] << " " << loss[1];
+  EXPECT_LT(loss[2], 0.7 * loss[1]) << loss[1] << " " << loss[2];
 }
 
 }  // namespace
