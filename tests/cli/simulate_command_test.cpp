@@ -4,6 +4,10 @@
 
 #include "support/command.hpp"
 
+#include "core/config.hpp"
+#include "core/genome.hpp"
+#include "sim/evaluate.hpp"
+
 #include <sys/wait.h>
 
 #include <array>
@@ -39,11 +43,13 @@ TEST(SimulateCommand, PrintsTheResultAsJson) {
   const CommandResult r = Pdw("simulate " + kRef + " --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"steps", "distance", "lifetime", "avg_hip", "avg_roll", "froude", "flight_time",
-                          "fitness", "death_reason", "energy"}) {
-    EXPECT_TRUE(j.contains(key)) << key;
-  }
-  EXPECT_TRUE(j["energy"].contains("max_rise"));
+  // The printed result is the evaluation itself, field for field, not just its keys.
+  const pdw::Config c = pdw::LoadConfig(kSrc + "/configs/reference.yaml");
+  const pdw::Evaluation e = pdw::Evaluate(pdw::LoadGenome(kSrc + "/configs/genomes/reference.json", c), c);
+  EXPECT_EQ(j, pdw::ToJson(e));
+  EXPECT_EQ(pdw::EvaluationFromJson(j).steps, e.steps);
+  EXPECT_EQ(j["death_reason"], "timeout");
+  EXPECT_GT(j["steps"].get<int>(), 10) << "the reference walker walks";
 }
 
 TEST(SimulateCommand, BadInputIsExitCodeTwoWithOneLine) {
