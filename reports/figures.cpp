@@ -59,7 +59,7 @@ std::string Epilogue(const std::string& stem, int width = 900, int height = 520)
 
 std::string RunLabel(const RunData& run) {
   return run.name + " (P " + std::to_string(run.config.evolution.population) + ", " + Num(run.SlopeDeg()) +
-         " deg, feet " + (run.config.world.feet ? "on" : "off") + ", " + run.config.fitness.function + ")";
+         " deg, feet " + (run.config.world.feet ? "on" : "off") + ", " + std::string(ToString(run.config.fitness.function)) + ")";
 }
 
 void Write(const std::string& dir, const std::string& file, const std::string& text) {
@@ -146,7 +146,7 @@ Figure WriteStepsFigure(const std::string& dir, const RunData& run, const std::v
 
 Figure WriteFitnessFigure(const std::string& dir, const RunData& run, const std::vector<GenerationStats>& stats) {
   Figure f{"fitness", "Maximum and mean fitness per generation",
-           "The best and the mean fitness of each generation (" + run.config.fitness.function +
+           "The best and the mean fitness of each generation (" + std::string(ToString(run.config.fitness.function)) +
                " fitness), with the median and the minimum for the spread.",
            {"fitness.csv"}};
   std::ostringstream csv;

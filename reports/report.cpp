@@ -242,7 +242,7 @@ ReportResult BuildReport(const std::vector<std::string>& run_dirs, const std::st
          << "<th>wall time</th></tr>\n<tr><td class=\"num\">" << c.evolution.population << "</td><td class=\"num\">"
          << s.generations << "</td><td class=\"num\">" << s.bodies_tested << "</td><td class=\"num\">"
          << Num(s.slope_deg) << "&deg;" << (c.genes[Index(Gene::slope)].evolve ? " (evolved)" : "") << "</td><td>"
-         << (c.world.feet ? "on" : "off") << "</td><td>" << Html(c.fitness.function) << "</td><td class=\"num\">"
+         << (c.world.feet ? "on" : "off") << "</td><td>" << Html(ToString(c.fitness.function)) << "</td><td class=\"num\">"
          << c.evolution.seed << "</td><td class=\"num\">" << s.best_steps << "</td><td class=\"num\">"
          << Num(s.best_fitness) << "</td><td class=\"num\">" << Num(s.wall_time, "%.1f") << " s</td></tr></table>\n"
          << "<p class=\"files\">From <code>" << Html(run.dir) << "</code>; its config as run: <a href=\""

@@ -4,6 +4,7 @@ add_library(pdw_core
   core/genes.cpp
   core/config.cpp
   core/genome.cpp
+  core/input_file.cpp
   sim/walker_spec.cpp
   sim/ode_support.cpp
   sim/springs.cpp

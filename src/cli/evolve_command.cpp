@@ -4,12 +4,15 @@
 
 #include <csignal>
 #include <cstdio>
+#include <limits>
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/numeric_option.hpp"
 #include "core/config.hpp"
 #include "core/input_error.hpp"
 #include "evo/evolution.hpp"
+#include "evo/population.hpp"
 
 namespace pdw::cli {
 namespace {
@@ -54,14 +57,16 @@ void AddEvolveCommand(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand("evolve", "Evolve bodies with the paper's genetic algorithm");
   cmd->add_option("--config", opt->config, "Config file (YAML), e.g. configs/quick.yaml")->required();
   cmd->add_option("--out", opt->out, "Run directory to write (docs/run_directory.md)")->required();
-  cmd->add_option("--workers", opt->workers, "Simulation threads (default: all cores)")->check(CLI::Range(1, 4096));
-  auto* seed = cmd->add_option("--seed", opt->seed, "Run seed (overrides evolution.seed)");
+  AddNumericOption(cmd, "--workers", opt->workers, "Simulation threads (default: all cores)", 1, 4096);
+  auto* seed = AddNumericOption(cmd, "--seed", opt->seed, "Run seed (overrides evolution.seed)", std::uint64_t{0},
+                                std::numeric_limits<std::uint64_t>::max());
   cmd->add_flag("--resume", opt->resume, "Continue the run in --out from its last checkpoint");
   cmd->callback([opt, seed, &action] {
     opt->seed_given = seed->count() > 0;
     action = [opt] {
       Config config = LoadConfig(opt->config);
       if (opt->seed_given) config.evolution.seed = opt->seed;
+      ValidateForGa(config);  // a refusal is one line: before the banner
       EvolveOptions o;
       o.out_dir = opt->out;
       o.resume = opt->resume;

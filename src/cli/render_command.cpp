@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/numeric_option.hpp"
 #include "core/config.hpp"
 #include "core/genes.hpp"
 #include "core/genome.hpp"
@@ -131,14 +132,9 @@ void Validate(const RenderOptions& o, bool video) {
   if (o.genome.empty() != o.config.empty()) ThrowInputError("", 0, o.genome.empty() ? "--genome" : "--config", "--genome and --config go together");
   if ((o.champion || o.generation >= 0) && o.run.empty()) ThrowInputError("", 0, o.champion ? "--champion" : "--generation", "needs --run");
   if (o.champion && o.generation >= 0) ThrowInputError("", 0, "--generation", "give --champion or --generation, not both");
-  if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320) {
-    ThrowInputError("", 0, "--width/--height", "picture size must be in [16, 7680] x [16, 4320] px");
-  }
   if (video && (o.width % 2 || o.height % 2)) {
     ThrowInputError("", 0, "--width/--height", "an mp4 needs even dimensions (yuv420p), got " + std::to_string(o.width) + "x" + std::to_string(o.height));
   }
-  if (o.fps < 1 || o.fps > 240) ThrowInputError("", 0, "--fps", "must be in [1, 240]");
-  if (o.crf < 0 || o.crf > 51) ThrowInputError("", 0, "--crf", "must be in [0, 51]");
   if (video && (o.filmstrip || o.contact_sheet)) ThrowInputError("", 0, o.filmstrip ? "--filmstrip" : "--contact-sheet", "makes a picture: use --out FILE.png");
   if (o.filmstrip && o.contact_sheet) ThrowInputError("", 0, "--filmstrip", "give --filmstrip or --contact-sheet, not both");
   const fs::path parent = fs::path(o.out).parent_path();
@@ -230,17 +226,22 @@ void AddRenderCommand(CLI::App& app, Action& action) {
   cmd->add_option("--config", opt->config, "The config to simulate --genome with");
   cmd->add_option("--run", opt->run, "A run directory: replays its champion (default) or --generation G");
   cmd->add_flag("--champion", opt->champion, "With --run: the run's champion (champion.json)");
-  cmd->add_option("--generation", opt->generation, "With --run: the fittest individual of generation G");
+  // NOTE: -1 (the default) means "not given"; the range keeps a user from giving it.
+  AddNumericOption(cmd, "--generation", opt->generation, "With --run: the fittest individual of generation G", 0,
+                   999999);
   cmd->add_option("--out", opt->out, "Output file: .mp4 for a video, .png for a picture")->required();
-  cmd->add_option("--width", opt->width, "Width in pixels (even for .mp4)")->capture_default_str();
-  cmd->add_option("--height", opt->height, "Height in pixels (even for .mp4)")->capture_default_str();
-  cmd->add_option("--fps", opt->fps, "Video frames per simulated second")->capture_default_str();
-  cmd->add_option("--crf", opt->crf, "H.264 quality: 0 lossless .. 51 worst")->capture_default_str();
+  AddNumericOption(cmd, "--width", opt->width, "Width in pixels (even for .mp4)", 16, 7680, "px")->capture_default_str();
+  AddNumericOption(cmd, "--height", opt->height, "Height in pixels (even for .mp4)", 16, 4320, "px")->capture_default_str();
+  AddNumericOption(cmd, "--fps", opt->fps, "Video frames per simulated second", 1, 240)->capture_default_str();
+  AddNumericOption(cmd, "--crf", opt->crf, "H.264 quality: 0 lossless .. 51 worst", 0, 51)->capture_default_str();
   cmd->add_option("--camera", opt->camera, "tracking, side, front or three-quarter")->capture_default_str();
-  cmd->add_option("--time", opt->time, "With a .png: the simulated time to show (default: the end) (unit: s)");
-  cmd->add_option("--hold", opt->hold, "Seconds of video that hold the last frame")->capture_default_str();
+  // --time's upper bound is simulation.max_time's; the life it falls in is checked once it is known.
+  AddNumericOption(cmd, "--time", opt->time, "With a .png: the simulated time to show (default: the end)", 0.0, 3600.0,
+                   "s");
+  AddNumericOption(cmd, "--hold", opt->hold, "Seconds of video that hold the last frame", 0.0, 60.0, "s")
+      ->capture_default_str();
   cmd->add_flag("--filmstrip", opt->filmstrip, "With a .png: several poses of the gait on one picture");
-  cmd->add_option("--poses", opt->poses, "Poses on a filmstrip")->capture_default_str();
+  AddNumericOption(cmd, "--poses", opt->poses, "Poses on a filmstrip", 2, 64)->capture_default_str();
   cmd->add_flag("--contact-sheet", opt->contact_sheet, "With a .png: a 4x4 sheet of frames");
   cmd->add_option("--title", opt->title, "Overlay title (default: the run, genome or trajectory name)");
   cmd->callback([opt, &action] { action = [opt] { return Run(*opt); }; });

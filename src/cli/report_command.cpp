@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/numeric_option.hpp"
 #include "reports/report.hpp"
 
 namespace pdw::cli {
@@ -24,7 +25,8 @@ void AddReportCommand(CLI::App& app, Action& action) {
   cmd->add_option("RUN_DIR", opt->runs, "Run directories (several: a comparison section is added)")->required();
   cmd->add_option("--out", opt->out, "Report folder (index.html and one folder per run)")->required();
   cmd->add_flag("--no-render", opt->no_render, "Do not call pdw render for the champion's video and filmstrip");
-  cmd->add_option("--bins", opt->bins, "Fitness bins of the density figure (Fig. 7)")->capture_default_str();
+  AddNumericOption(cmd, "--bins", opt->bins, "Fitness bins of the density figure (Fig. 7)", 2, 1000)
+      ->capture_default_str();
   cmd->callback([opt, &action] {
     action = [opt] {
       reports::ReportOptions o;

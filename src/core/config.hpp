@@ -2,88 +2,145 @@
 // One config format serves every command. A YAML file is parsed once into these definition structs
 // (defaults below, each field validated where it is read); the resolved config is written beside
 // every run. Units are SI unless a field's name says otherwise (_deg).
+//
+// Every field's range is stated once, in the field list (core/config_fields.hpp): the parser,
+// Validate and ToYaml walk that list. The ranges quoted in the comments below and in
+// configs/README.md are checked against it by tests/core/config_docs_test.cpp.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
-#include <optional>
+#include <map>
 #include <string>
-#include <vector>
+#include <string_view>
 
 #include "core/genes.hpp"
 
 namespace pdw {
 
+/// The fitness functions of the paper (and its future work E).
+enum class FitnessFunction {
+  kWalking,  ///< "walking": eq. 1
+  kRunning,  ///< "running": eq. 1 times eq. 2
+  kCycle,    ///< "cycle": eq. 1 times a reward for keeping to a limit cycle
+};
+
+/// What a mutation's +-M is a fraction of.
+enum class MutationScale {
+  kValue,  ///< "value": of the gene's value (the paper)
+  kRange,  ///< "range": of the gene's range
+  kMixed,  ///< "mixed": of the range for genes whose range spans 0, else of the value
+};
+
+/// The search that `pdw evolve` runs.
+enum class SearchAlgorithm {
+  kGa,  ///< "ga": the paper's genetic algorithm (evo/population.hpp)
+};
+
+/// The file names of each enum's values, indexed by the enum: what the parser accepts and ToYaml
+/// writes. An enum's values are 0..N-1 in this order.
+constexpr std::array<std::string_view, 3> EnumNames(FitnessFunction) { return {"walking", "running", "cycle"}; }
+constexpr std::array<std::string_view, 3> EnumNames(MutationScale) { return {"value", "range", "mixed"}; }
+constexpr std::array<std::string_view, 1> EnumNames(SearchAlgorithm) { return {"ga"}; }
+
+/// True when `e` is one of its enum's named values (a config built in code may hold any integer).
+template <typename E>
+  requires requires(E e) { EnumNames(e); }
+constexpr bool IsNamed(E e) {
+  return static_cast<std::size_t>(e) < EnumNames(e).size();
+}
+
+/// The file name of an enum value ("walking", "mixed", ...); "?" for an unnamed value.
+template <typename E>
+  requires requires(E e) { EnumNames(e); }
+constexpr std::string_view ToString(E e) {
+  return IsNamed(e) ? EnumNames(e)[static_cast<std::size_t>(e)] : std::string_view("?");
+}
+
 /// The incline and the contact model.
 struct WorldDef {
-  double slope_deg = 25.0;             ///< incline angle (unit: degree, range [4, 30]; the paper's best was ~25)
-  double gravity = 9.81;               ///< (unit: m s^-2, range (0, 30])
-  double friction = 1.0;               ///< Coulomb coefficient for dContactApprox1 (range (0, 10])
-  double contact_stiffness = 2.0e5;    ///< soft contact spring (unit: N m^-1, range [1e3, 1e8])
-  double contact_damping = 1.0e3;      ///< soft contact damper (unit: N s m^-1, range [0, 1e6])
-  double time_step = 0.001;            ///< fixed physics step (unit: s, range [1e-5, 0.01])
+  double slope_deg = 25.0;             ///< incline angle (unit: degree, range [0, 45], the slope gene's limits;
+                                       ///< the paper searched 4 to 30 and found ~25 best)
+  double gravity = 9.81;               ///< (unit: m s^-2, range [0.1, 30]: Froude numbers stay finite)
+  double friction = 1.0;               ///< Coulomb coefficient for dContactApprox1 (range [0.001, 10])
+  double contact_stiffness = 2.0e5;    ///< soft contact spring (unit: N m^-1, range [1000, 1e+08])
+  double contact_damping = 1.0e3;      ///< soft contact damper (unit: N s m^-1, range [0, 1e+06])
+  double time_step = 0.001;            ///< fixed physics step (unit: s, range [1e-05, 0.01])
   bool feet = true;                    ///< spherical feet on the lower legs
+  bool operator==(const WorldDef&) const = default;
 };
 
 /// One body's life on the incline: how long, how it is watched, when it dies.
 struct SimulationDef {
-  double max_time = 20.0;              ///< the evolution timer (unit: s, range (0, 3600])
-  double record_fps = 60.0;            ///< trajectory frames per simulated second (range (0, 1000])
-  double touch_min_time = 0.02;        ///< a foot must bear load this long to count as a touch (unit: s)
-  double touch_force_fraction = 0.05;  ///< load that counts, as a fraction of the body's weight
-  double lift_clearance = 0.005;       ///< a foot is off only once it is this high (unit: m)
-  double pass_margin = 0.01;           ///< one foot passes the other by this much along the slope (unit: m)
-  double speed_limit = 50.0;           ///< any body faster than this has exploded (unit: m s^-1)
-  double stall_speed = 0.01;           ///< slower than this everywhere counts as at rest (unit: m s^-1)
-  double stall_time = 2.0;             ///< at rest this long ends the life (unit: s; 0 disables)
-  double limit_cycle_tolerance = 0.02; ///< mean return distance that counts as on a limit cycle (dimensionless)
+  double max_time = 20.0;              ///< the evolution timer (unit: s, range [0.01, 3600])
+  double record_fps = 60.0;            ///< trajectory frames per simulated second (unit: s^-1, range [1, 1000])
+  double touch_min_time = 0.02;        ///< a foot must bear load this long to count as a touch (unit: s, range [0, 1])
+  double touch_force_fraction = 0.05;  ///< load that counts, as a fraction of the body's weight (range [0, 1])
+  double lift_clearance = 0.005;       ///< a foot is off only once it is this high (unit: m, range [0, 0.1])
+  double pass_margin = 0.01;           ///< one foot passes the other by this much along the slope (unit: m, range [0, 0.5])
+  double speed_limit = 50.0;           ///< any body faster than this has exploded (unit: m s^-1, range [0.01, 10000])
+  double stall_speed = 0.01;           ///< slower than this everywhere counts as at rest (unit: m s^-1, range [0, 10])
+  double stall_time = 2.0;             ///< at rest this long ends the life (unit: s, range [0, 3600]; 0 disables)
+  double limit_cycle_tolerance = 0.02; ///< mean return distance that counts as on a limit cycle (range [0, 10])
+  bool operator==(const SimulationDef&) const = default;
 };
 
 /// Parts of the body that the genome does not carry.
 struct BodyDef {
   double arm_length_fraction = 0.8;    ///< arm length as a fraction of the upper leg length (range [0, 1])
   double arm_mass_fraction = 0.5;      ///< arm mass as a fraction of the upper leg mass (range [0, 2])
-  double arm_radius_fraction = 1.0;    ///< arm radius as a fraction of the upper leg radius (range (0, 2])
+  double arm_radius_fraction = 1.0;    ///< arm radius as a fraction of the upper leg radius (range [0.01, 2])
   double leg_compression_max = 0.10;   ///< leg spring travel in compression (unit: m, range [0, 0.5])
   double leg_extension_max = 0.01;     ///< leg spring travel past its rest length (unit: m, range [0, 0.1])
-  double hip_rest_deg = 0.0;           ///< rest angle of the hip spring between the legs (unit: degree)
+  double hip_rest_deg = 0.0;           ///< rest angle of the hip spring between the legs (unit: degree, range [-90, 90])
+  bool operator==(const BodyDef&) const = default;
 };
 
-/// The fitness functions of the paper, chosen by name.
+/// The fitness functions of the paper, chosen by name in files.
 struct FitnessDef {
-  std::string function = "walking";    ///< "walking" (eq. 1), "running" (eq. 1 times eq. 2), or "cycle"
-                                       ///< (eq. 1 times a reward for a limit cycle, the paper's future work E)
-  double epsilon = 0.1;                ///< eq. 1's eps: rewards stability before the first step
-  double froude_target = 0.5;          ///< eq. 2's Fr0 (running)
-  double roll_floor = 1e-3;            ///< avg_roll below this is taken as this (unit: rad)
-  double hip_floor = 1e-3;             ///< avg_hip below this is taken as this (unit: m)
-  double froude_floor = 1e-3;          ///< |Fr - Fr0| below this is taken as this
-  double cycle_scale = 0.02;           ///< "cycle": the return error at which the reward is ln 2 (dimensionless)
+  FitnessFunction function = FitnessFunction::kWalking;  ///< walking | running | cycle
+  double epsilon = 0.1;                ///< eq. 1's eps: rewards stability before the first step (range [0, 1000])
+  double froude_target = 0.5;          ///< eq. 2's Fr0 (running) (range [0, 100])
+  double roll_floor = 1e-3;            ///< avg_roll below this is taken as this (unit: rad, range [1e-09, 1])
+  double hip_floor = 1e-3;             ///< avg_hip below this is taken as this (unit: m, range [1e-09, 1])
+  double froude_floor = 1e-3;          ///< |Fr - Fr0| below this is taken as this (range [1e-09, 1])
+  double cycle_scale = 0.02;           ///< cycle: the return error at which the reward is ln 2 (range [1e-06, 10])
+  bool operator==(const FitnessDef&) const = default;
 };
 
-/// How the genetic algorithm treats one gene: its range, whether it evolves, its value if it doesn't.
+/// How the search treats one gene: it evolves within [min, max], or it is fixed at `fixed`.
 struct GeneBounds {
-  double min = 0.0;
-  double max = 0.0;
+  double min = 0.0;                    ///< lower bound of the search (gene's unit; within its physical limits)
+  double max = 0.0;                    ///< upper bound of the search (>= min)
   bool evolve = true;
-  double fixed = 0.0;                  ///< used when evolve is false
+  double fixed = 0.0;                  ///< the value when evolve is false (then min <= fixed <= max)
+
+  /// The same setting: the same range and whether it evolves, and the same fixed value where it is
+  /// used. NOTE: `fixed` of an evolving gene is unused and not written to files, so it is not compared.
+  bool operator==(const GeneBounds& o) const {
+    return min == o.min && max == o.max && evolve == o.evolve && (evolve || fixed == o.fixed);
+  }
 };
 
-/// The genetic algorithm of Section IV, Table II.
+/// The search of Section IV, Table II.
 struct EvolutionDef {
-  int population = 256;                ///< P (a multiple of 4, range [4, 100000])
+  SearchAlgorithm algorithm = SearchAlgorithm::kGa;  ///< ga
+  int population = 256;                ///< P (range [4, 100000]; the GA also needs a multiple of 4)
   int generations = 100;               ///< G (range [1, 1000000])
   double crossover_rate = 0.7;         ///< p_c, per gene (range [0, 1])
   double mutation_rate = 0.25;         ///< p_m, per gene (range [0, 1])
   double mutation_amount = 0.10;       ///< M: a mutation moves a gene by +-M of its value (range [0, 1])
-  std::string mutation_scale = "value";///< "value" (the paper), "range" (+-M of the range), "mixed" (range for genes whose range spans 0)
-  double target_fitness = 0.0;         ///< stop once reached (0: never)
-  int target_steps = 0;                ///< stop once reached (0: never)
-  double wall_time_limit = 0.0;        ///< stop after this long (unit: s; 0: never)
-  std::uint64_t seed = 1;              ///< run seed; --seed overrides
+  MutationScale mutation_scale = MutationScale::kValue;  ///< value | range | mixed
+  double target_fitness = 0.0;         ///< stop once reached (range [0, 1e+300]; 0: never)
+  int target_steps = 0;                ///< stop once reached (range [0, 1000000]; 0: never)
+  double wall_time_limit = 0.0;        ///< stop after this long (unit: s, range [0, 1e+09]; 0: never)
+  std::uint64_t seed = 1;              ///< run seed (range [0, 2^64)); --seed overrides
+  bool operator==(const EvolutionDef&) const = default;
 };
 
 struct Config {
-  std::string source;                  ///< the file it was read from (for messages)
+  std::string source;                  ///< the file it was read from (for messages; empty when built in code)
+  std::map<std::string, int> lines;    ///< the line each key was read from ("world.slope_deg" -> 2), for messages
   WorldDef world;
   SimulationDef simulation;
   BodyDef body;
@@ -94,15 +151,36 @@ struct Config {
   /// The default config: Table I ranges, Table II rates, optional genes fixed (v_ini = 0,
   /// omega_ini = 0, slope = world.slope_deg).
   static Config Defaults();
+
+  /// The same settings. NOTE: `source` and `lines` say where a config came from, not what it is,
+  /// so a config and its resolved copy compare equal.
+  bool operator==(const Config& o) const {
+    return world == o.world && simulation == o.simulation && body == o.body && fitness == o.fitness &&
+           evolution == o.evolution && genes == o.genes;
+  }
 };
 
 /// Reads and validates a config file. Throws InputError naming the file, line, key and valid range.
+/// A directory, a file over kMaxInputFileBytes (core/input_file.hpp), duplicate keys or more than one YAML document are
+/// refused.
 Config LoadConfig(const std::string& path);
 
-/// Parses YAML text; `source` names it in messages.
+/// Parses YAML text; `source` names it in messages. Runs Validate on the result.
 Config ParseConfig(const std::string& yaml_text, const std::string& source);
 
-/// The resolved config (every default filled in) as YAML; ParseConfig(ToYaml(c)) == c.
+/// Checks every field against its range (the same field list the parser reads) and the rules that
+/// tie fields together (a gene's range within its physical limits, min <= max, a fixed gene's value
+/// within its range), for configs built in code as much as for parsed ones. Throws InputError naming
+/// the key, the value and what is allowed (and the file and line, for a parsed config). GA-only
+/// rules live with the GA (evo/population.hpp: ValidateForGa).
+void Validate(const Config& config);
+
+/// Throws InputError "FILE:LINE: KEY: WHAT" for `key` of `config`, with the line it was read from
+/// when the config was parsed (the nearest enclosing key's line otherwise).
+[[noreturn]] void ThrowConfigError(const Config& config, const std::string& key, const std::string& what);
+
+/// The resolved config (every default filled in) as YAML; ParseConfig(ToYaml(c)) == c. Runs
+/// Validate first, so what pdw writes pdw can read.
 std::string ToYaml(const Config& config);
 
 }  // namespace pdw

@@ -2,10 +2,10 @@
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/input_error.hpp"
+#include "core/input_file.hpp"
 
 namespace pdw {
 
@@ -61,15 +61,7 @@ Genome GenomeFromJson(const nlohmann::json& j, const Config& config, const std::
 }
 
 Genome LoadGenome(const std::string& path, const Config& config) {
-  std::ifstream in(path);
-  if (!in) ThrowInputError(path, 0, "", "cannot open the genome file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    ThrowInputError(path, 0, "", std::string("malformed JSON: ") + e.what());
-  }
-  return GenomeFromJson(j, config, path);
+  return GenomeFromJson(ParseJsonInput(ReadInputFile(path, "genome"), path), config, path);
 }
 
 nlohmann::json GenesToJson(const Genome& genome) {

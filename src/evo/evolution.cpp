@@ -4,11 +4,13 @@
 #include <filesystem>
 
 #include "evo/evaluator.hpp"
+#include "evo/population.hpp"
 
 namespace pdw {
 
 EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, const std::atomic<bool>& stop,
                      const std::function<void(const GenerationReport&)>& on_generation) {
+  ValidateForGa(config);  // before the run directory is touched
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
   EvolveOutcome out;

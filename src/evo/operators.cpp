@@ -69,8 +69,12 @@ void Mutate(Genome& g, const Config& config, RandomStream& rng) {
     if (!b.evolve) continue;
     if (!rng.Chance(e.mutation_rate)) continue;
     const double sign = rng.Chance(0.5) ? 1.0 : -1.0;
-    const bool spans_zero = b.min <= 0.0 && b.max >= 0.0;
-    const bool by_range = e.mutation_scale == "range" || (e.mutation_scale == "mixed" && spans_zero);
+    bool by_range = false;
+    switch (e.mutation_scale) {
+      case MutationScale::kValue: by_range = false; break;
+      case MutationScale::kRange: by_range = true; break;
+      case MutationScale::kMixed: by_range = b.min <= 0.0 && b.max >= 0.0; break;
+    }
     const double step = e.mutation_amount * (by_range ? (b.max - b.min) : std::abs(g.values[i]));
     g.values[i] = std::clamp(g.values[i] + sign * step, b.min, b.max);
   }

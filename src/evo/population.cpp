@@ -1,6 +1,7 @@
 #include "evo/population.hpp"
 
 #include <cassert>
+#include <string>
 
 #include "evo/operators.hpp"
 #include "evo/random.hpp"
@@ -14,6 +15,15 @@ std::string_view ToString(Origin o) {
     case Origin::kOffspring: return "offspring";
   }
   return "?";
+}
+
+void ValidateForGa(const Config& config) {
+  Validate(config);
+  const int p = config.evolution.population;
+  if (p % 4 != 0) {
+    ThrowConfigError(config, "evolution.population",
+                     std::to_string(p) + " is not a multiple of 4 (the GA pairs P/2 parents to make P/2 offspring)");
+  }
 }
 
 Population InitialPopulation(const Config& config, std::int64_t& next_id) {

@@ -27,6 +27,11 @@ struct Individual {
 
 using Population = std::vector<Individual>;
 
+/// The GA's own rules on a config, beyond core's Validate (which it runs first): P must be a
+/// multiple of 4, since P/2 parents are paired to make P/2 offspring. Throws InputError naming the
+/// file, line and key. Call it before any work (evo/evolution.cpp and pdw evolve do).
+void ValidateForGa(const Config& config);
+
 /// Generation 0: P genomes drawn uniformly within the ranges, ids from `next_id`.
 Population InitialPopulation(const Config& config, std::int64_t& next_id);
 

@@ -33,10 +33,15 @@ double Fitness(const Evaluation& e, const FitnessDef& def) {
   const double roll = std::max(e.avg_roll, def.roll_floor);
   double f = e.distance * (e.steps + def.epsilon) * (1.0 / hip) * std::log1p(1.0 / roll) *
              std::log1p(e.lifetime);
-  if (def.function == "running") {
-    f *= std::log1p(1.0 / std::max(std::abs(e.froude - def.froude_target), def.froude_floor));
+  switch (def.function) {
+    case FitnessFunction::kWalking: break;
+    case FitnessFunction::kRunning:
+      f *= std::log1p(1.0 / std::max(std::abs(e.froude - def.froude_target), def.froude_floor));
+      break;
+    case FitnessFunction::kCycle: f *= 1.0 + CycleReward(e.limit_cycle, def.cycle_scale); break;
   }
-  if (def.function == "cycle") f *= 1.0 + CycleReward(e.limit_cycle, def.cycle_scale);
+  // NOTE: finite for every valid config (the FitnessDef floors, see core/config_fields.hpp); the
+  // guard is for a state that diverged without being caught as a numerical failure.
   return std::isfinite(f) ? f : 0.0;
 }
 

@@ -7,7 +7,7 @@
 namespace pdw {
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;  // config fields in degrees (genes use ToSi)
 }
 
 double WalkerSpec::LegLength() const {
@@ -23,7 +23,7 @@ double WalkerSpec::TotalMass() const {
 
 WalkerSpec MakeWalkerSpec(const Genome& g, const Config& c) {
   WalkerSpec s;
-  s.slope = g[Gene::slope] * kDeg;
+  s.slope = ToSi(Gene::slope, g[Gene::slope]);
   s.gravity = c.world.gravity;
   s.friction = c.world.friction;
   s.contact_stiffness = c.world.contact_stiffness;
@@ -50,15 +50,15 @@ WalkerSpec MakeWalkerSpec(const Genome& g, const Config& c) {
   s.leg_compression_max = std::min(c.body.leg_compression_max, 0.9 * s.lower.length);
   s.leg_extension_max = c.body.leg_extension_max;
   // Table I gives the hip spring per degree: N m/deg * (180/pi) = N m/rad, and likewise the damper.
-  s.hip_stiffness = g[Gene::kappa_hip] / kDeg;
-  s.hip_damping = g[Gene::C_hip] / kDeg;
+  s.hip_stiffness = ToSi(Gene::kappa_hip, g[Gene::kappa_hip]);
+  s.hip_damping = ToSi(Gene::C_hip, g[Gene::C_hip]);
   s.hip_rest = c.body.hip_rest_deg * kDeg;
 
-  s.roll0 = g[Gene::r_ini] * kDeg;
-  s.pitch0 = g[Gene::p_ini] * kDeg;
-  s.split0 = g[Gene::theta_ini] * kDeg;
+  s.roll0 = ToSi(Gene::r_ini, g[Gene::r_ini]);
+  s.pitch0 = ToSi(Gene::p_ini, g[Gene::p_ini]);
+  s.split0 = ToSi(Gene::theta_ini, g[Gene::theta_ini]);
   s.speed0 = g[Gene::v_ini];
-  s.split_rate0 = g[Gene::omega_ini] * kDeg;
+  s.split_rate0 = ToSi(Gene::omega_ini, g[Gene::omega_ini]);
   return s;
 }
 

@@ -91,8 +91,7 @@ TEST(Config, RejectsGeneRangeThatIsInvertedOrUnphysical) {
             std::string::npos);
 }
 
-TEST(Config, RejectsOddPopulationAndUnknownChoice) {
-  EXPECT_NE(ErrorOf("evolution: {population: 34}\n").find("evolution.population: 34 is not a multiple of 4"), std::string::npos);
+TEST(Config, RejectsUnknownChoiceAndNegativeSeed) {
   EXPECT_NE(ErrorOf("fitness: {function: jumping}\n").find("fitness.function: 'jumping' is not one of: walking, running"),
             std::string::npos);
   EXPECT_NE(ErrorOf("evolution: {seed: -4}\n").find("evolution.seed: '-4' is not a whole number"), std::string::npos);

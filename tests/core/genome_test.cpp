@@ -81,7 +81,7 @@ TEST(Genome, RejectsMalformedFile) {
     LoadGenome(std::string(PDW_SOURCE_DIR) + "/CMakeLists.txt", RefConfig());
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("CMakeLists.txt: malformed JSON"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("CMakeLists.txt:1: malformed JSON: syntax error"), std::string::npos) << e.what();
   }
 }
 

@@ -105,12 +105,12 @@ TEST(Variation, MixedScaleMovesGenesOffZero) {
   Config c = Rates(0.0, 1.0);
   Genome g;
   g[Gene::c_leg] = 0.0;  // range [0, 200] includes zero
-  c.evolution.mutation_scale = "value";
+  c.evolution.mutation_scale = MutationScale::kValue;
   RandomStream rng(13, 1, Purpose::kVariation);
   Genome v = g;
   Mutate(v, c, rng);
   EXPECT_EQ(v[Gene::c_leg], 0.0);  // stuck at zero under the paper's rule
-  c.evolution.mutation_scale = "mixed";
+  c.evolution.mutation_scale = MutationScale::kMixed;
   bool moved = false;
   for (int t = 0; t < 10 && !moved; ++t) {
     Genome m = g;

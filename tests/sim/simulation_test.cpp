@@ -305,7 +305,7 @@ TEST(Fitness, EquationOneAndTwo) {
   f.epsilon = 0.1;
   const double eq1 = 2.0 * 3.1 * (1 / 0.8) * std::log(1 + 1 / 0.05) * std::log(1 + 4.0);
   EXPECT_NEAR(Fitness(e, f), eq1, 1e-12);
-  f.function = "running";
+  f.function = FitnessFunction::kRunning;
   f.froude_target = 0.5;
   EXPECT_NEAR(Fitness(e, f), eq1 * std::log(1 + 1 / 0.2), 1e-12);
 }
@@ -314,7 +314,7 @@ TEST(Fitness, CycleRewardsAGaitOnALimitCycle) {
   Evaluation e = SampleEvaluation();
   FitnessDef f;
   const double eq1 = Fitness(e, f);
-  f.function = "cycle";
+  f.function = FitnessFunction::kCycle;
   EXPECT_DOUBLE_EQ(Fitness(e, f), eq1);  // no touchdowns to judge: no reward
   e.limit_cycle.period = 1;
   e.limit_cycle.return_error = {f.cycle_scale, 0.5, 0.5};

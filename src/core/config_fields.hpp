@@ -1,0 +1,95 @@
+#pragma once
+// Every scalar field of a config, once, with its range and unit (STYLE 14). The parser, Validate,
+// the writer (core/config.cpp) and the tests that check the docs and build configs at the edges of
+// every range all walk this list, so a field cannot be read without being written to a run's
+// config.yaml, nor have one range in the parser and another in Validate or the docs.
+//
+// A visitor has Section(name), EndSection(), Number(key, double&, Range, unit),
+// Integer(key, int&, lo, hi), Unsigned64(key, uint64_t&), Bool(key, bool&) and Choice(key, E&),
+// where E is one of the enums of core/config.hpp (EnumNames gives its values).
+
+#include <cstdint>
+
+#include "core/config.hpp"
+#include "core/genes.hpp"
+
+namespace pdw {
+
+/// A closed interval of allowed values [lo, hi].
+struct Range {
+  double lo;
+  double hi;
+  constexpr bool Contains(double x) const { return x >= lo && x <= hi; }  // false for NaN
+};
+
+/// A gene's physical limits (gene table) as a range.
+constexpr Range GeneLimits(Gene g) { return {Info(g).limit_lo, Info(g).limit_hi}; }
+
+/// Calls the visitor for each scalar field of `c`, section by section, in file order. The genes
+/// section (a mapping per gene) is not a scalar field: core/config.cpp reads and writes it.
+template <typename Visitor>
+void VisitConfigFields(Config& c, Visitor& v) {
+  v.Section("world");
+  // NOTE: world.slope_deg's range is the slope gene's limits, so a world's incline is always one
+  // the slope gene can hold (the gene follows it when it does not evolve).
+  v.Number("slope_deg", c.world.slope_deg, GeneLimits(Gene::slope), "degree");
+  // NOTE: gravity has a floor well above zero: the Froude number divides by it, and a config with
+  // g = 1e-300 made it infinite (JSON null) and its run unreadable.
+  v.Number("gravity", c.world.gravity, {0.1, 30.0}, "m s^-2");
+  v.Number("friction", c.world.friction, {1e-3, 10.0}, "");
+  v.Number("contact_stiffness", c.world.contact_stiffness, {1e3, 1e8}, "N m^-1");
+  v.Number("contact_damping", c.world.contact_damping, {0.0, 1e6}, "N s m^-1");
+  v.Number("time_step", c.world.time_step, {1e-5, 0.01}, "s");
+  v.Bool("feet", c.world.feet);
+  v.EndSection();
+
+  v.Section("simulation");
+  v.Number("max_time", c.simulation.max_time, {0.01, 3600.0}, "s");
+  v.Number("record_fps", c.simulation.record_fps, {1.0, 1000.0}, "s^-1");
+  v.Number("touch_min_time", c.simulation.touch_min_time, {0.0, 1.0}, "s");
+  v.Number("touch_force_fraction", c.simulation.touch_force_fraction, {0.0, 1.0}, "");
+  v.Number("lift_clearance", c.simulation.lift_clearance, {0.0, 0.1}, "m");
+  v.Number("pass_margin", c.simulation.pass_margin, {0.0, 0.5}, "m");
+  v.Number("speed_limit", c.simulation.speed_limit, {0.01, 1e4}, "m s^-1");
+  v.Number("stall_speed", c.simulation.stall_speed, {0.0, 10.0}, "m s^-1");
+  v.Number("stall_time", c.simulation.stall_time, {0.0, 3600.0}, "s");
+  v.Number("limit_cycle_tolerance", c.simulation.limit_cycle_tolerance, {0.0, 10.0}, "");
+  v.EndSection();
+
+  v.Section("body");
+  v.Number("arm_length_fraction", c.body.arm_length_fraction, {0.0, 1.0}, "");
+  v.Number("arm_mass_fraction", c.body.arm_mass_fraction, {0.0, 2.0}, "");
+  v.Number("arm_radius_fraction", c.body.arm_radius_fraction, {0.01, 2.0}, "");
+  v.Number("leg_compression_max", c.body.leg_compression_max, {0.0, 0.5}, "m");
+  v.Number("leg_extension_max", c.body.leg_extension_max, {0.0, 0.1}, "m");
+  v.Number("hip_rest_deg", c.body.hip_rest_deg, {-90.0, 90.0}, "degree");
+  v.EndSection();
+
+  // NOTE: the floors keep eq. 1 and eq. 2 finite: with every floor >= 1e-9 and the distance and
+  // lifetime bounded by speed_limit and max_time, the product cannot overflow a double.
+  v.Section("fitness");
+  v.Choice("function", c.fitness.function);
+  v.Number("epsilon", c.fitness.epsilon, {0.0, 1e3}, "");
+  v.Number("froude_target", c.fitness.froude_target, {0.0, 100.0}, "");
+  v.Number("roll_floor", c.fitness.roll_floor, {1e-9, 1.0}, "rad");
+  v.Number("hip_floor", c.fitness.hip_floor, {1e-9, 1.0}, "m");
+  v.Number("froude_floor", c.fitness.froude_floor, {1e-9, 1.0}, "");
+  v.Number("cycle_scale", c.fitness.cycle_scale, {1e-6, 10.0}, "");
+  v.EndSection();
+
+  v.Section("evolution");
+  v.Choice("algorithm", c.evolution.algorithm);
+  v.Integer("population", c.evolution.population, 4, 100000);
+  v.Integer("generations", c.evolution.generations, 1, 1000000);
+  v.Number("crossover_rate", c.evolution.crossover_rate, {0.0, 1.0}, "");
+  v.Number("mutation_rate", c.evolution.mutation_rate, {0.0, 1.0}, "");
+  v.Number("mutation_amount", c.evolution.mutation_amount, {0.0, 1.0}, "");
+  v.Choice("mutation_scale", c.evolution.mutation_scale);
+  v.Number("target_fitness", c.evolution.target_fitness, {0.0, 1e300}, "");
+  v.Integer("target_steps", c.evolution.target_steps, 0, 1000000);
+  v.Number("wall_time_limit", c.evolution.wall_time_limit, {0.0, 1e9}, "s");
+  v.Unsigned64("seed", c.evolution.seed);
+  v.EndSection();
+}
+
+}  // namespace pdw
