@@ -8,6 +8,8 @@ add_executable(core_tests
   test_main.cpp
   core/config_test.cpp
   core/genome_test.cpp
+  core/config_fields_test.cpp
+  core/input_file_test.cpp
   sim/step_counter_test.cpp
   sim/limit_cycle_test.cpp
   sim/foot_sensor_test.cpp
@@ -16,6 +18,7 @@ add_executable(core_tests
   sim/simulation_test.cpp
   sim/trajectory_test.cpp
   cli/simulate_command_test.cpp
+  cli/numeric_option_test.cpp
   evo/operators_test.cpp
   evo/evolution_test.cpp
 )

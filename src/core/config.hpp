@@ -63,8 +63,8 @@ struct WorldDef {
                                        ///< the paper searched 4 to 30 and found ~25 best)
   double gravity = 9.81;               ///< (unit: m s^-2, range [0.1, 30]: Froude numbers stay finite)
   double friction = 1.0;               ///< Coulomb coefficient for dContactApprox1 (range [0.001, 10])
-  double contact_stiffness = 2.0e5;    ///< soft contact spring (unit: N m^-1, range [1000, 1e+08])
-  double contact_damping = 1.0e3;      ///< soft contact damper (unit: N s m^-1, range [0, 1e+06])
+  double contact_stiffness = 2.0e5;    ///< soft contact spring (unit: N m^-1, range [1000, 100000000])
+  double contact_damping = 1.0e3;      ///< soft contact damper (unit: N s m^-1, range [0, 1000000])
   double time_step = 0.001;            ///< fixed physics step (unit: s, range [1e-05, 0.01])
   bool feet = true;                    ///< spherical feet on the lower legs
   bool operator==(const WorldDef&) const = default;
@@ -133,7 +133,7 @@ struct EvolutionDef {
   MutationScale mutation_scale = MutationScale::kValue;  ///< value | range | mixed
   double target_fitness = 0.0;         ///< stop once reached (range [0, 1e+300]; 0: never)
   int target_steps = 0;                ///< stop once reached (range [0, 1000000]; 0: never)
-  double wall_time_limit = 0.0;        ///< stop after this long (unit: s, range [0, 1e+09]; 0: never)
+  double wall_time_limit = 0.0;        ///< stop after this long (unit: s, range [0, 1000000000]; 0: never)
   std::uint64_t seed = 1;              ///< run seed (range [0, 2^64)); --seed overrides
   bool operator==(const EvolutionDef&) const = default;
 };

@@ -64,8 +64,8 @@ constexpr GeneInfo Optional(std::string_view name, std::string_view unit, double
 
 /// The default ranges are at the scale of built passive walkers (legs 0.3-1 m, a few kg, springs
 /// whose natural periods are comparable to a stride); configs/README.md explains each choice. The
-/// limits keep a body buildable and simulable (positive masses and lengths, angles within +-45 or
-/// +-90 degrees, springs ODE can integrate at the smallest time step).
+/// limits keep a body buildable (positive masses and lengths, angles within +-45 or +-90 degrees);
+/// tests/core/config_fields_test.cpp checks that a body at any limit gives finite metrics.
 inline constexpr std::array<GeneInfo, kGeneCount> kGenes = [] {
   using gene_table::Optional;
   using gene_table::TableOne;

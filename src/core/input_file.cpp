@@ -36,16 +36,23 @@ std::string ReadInputFile(const std::string& path, const std::string& what, std:
   }
   if (in.bad()) ThrowInputError(path, 0, "", "cannot read the " + what + " file");
   if (text.size() > max_bytes) {
-    ThrowInputError(path, 0, "", "larger than " + std::to_string(max_bytes >> 20) + " MiB; a " + what +
-                                     " file is a small text file");
+    const std::string cap = max_bytes % (std::size_t{1} << 20) == 0 ? std::to_string(max_bytes >> 20) + " MiB"
+                                                                     : std::to_string(max_bytes) + " bytes";
+    ThrowInputError(path, 0, "", "larger than " + cap + "; a " + what + " file is a small text file");
   }
   return text;
 }
 
 namespace {
 
-/// A forward iterator over the text that counts the newlines it has passed, so that the JSON
-/// parser's callback and errors can name a line (nlohmann reports byte offsets at best).
+/// Where a parse has got to: the line of the last character the parser read.
+struct LinePosition {
+  int line = 1;
+  bool after_newline = false;  ///< the last character read was '\n': the next one starts a line
+};
+
+/// A forward iterator over the text that keeps a LinePosition, so that the JSON parser's callback
+/// and errors can name a line (nlohmann reports byte offsets at best).
 struct LineCountingIterator {
   using iterator_category = std::forward_iterator_tag;
   using value_type = char;
@@ -53,10 +60,18 @@ struct LineCountingIterator {
   using pointer = const char*;
   using reference = const char&;
   const char* at = nullptr;
-  int* line = nullptr;  ///< shared by the copies the parser makes; owned by the caller
-  reference operator*() const { return *at; }
+  LinePosition* position = nullptr;  ///< shared by the copies the parser makes; owned by the caller
+  reference operator*() const {
+    // NOTE: counted when the character after a newline is read, not when the newline is, so that
+    // an error at a newline names the line it ends.
+    if (position->after_newline) {
+      ++position->line;
+      position->after_newline = false;
+    }
+    return *at;
+  }
   LineCountingIterator& operator++() {
-    if (*at == '\n') ++*line;
+    if (*at == '\n') position->after_newline = true;
     ++at;
     return *this;
   }
@@ -80,7 +95,8 @@ std::string KeyPath(const std::vector<std::pair<std::set<std::string>, std::stri
 
 nlohmann::json ParseJsonInput(const std::string& text, const std::string& source) {
   using Event = nlohmann::json::parse_event_t;
-  int line = 1;
+  LinePosition position;
+  const int& line = position.line;
   // One entry per open object: the keys seen in it and the last one (the enclosing key of the next).
   std::vector<std::pair<std::set<std::string>, std::string>> objects;
   std::string duplicate;
@@ -102,8 +118,8 @@ nlohmann::json ParseJsonInput(const std::string& text, const std::string& source
   };
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(LineCountingIterator{text.data(), &line},
-                              LineCountingIterator{text.data() + text.size(), &line}, check);
+    j = nlohmann::json::parse(LineCountingIterator{text.data(), &position},
+                              LineCountingIterator{text.data() + text.size(), &position}, check);
   } catch (const nlohmann::json::out_of_range&) {
     // NOTE: nlohmann throws out_of_range (406) for a number too large for a double, e.g. 1e999.
     ThrowInputError(source, line, "", "a number is beyond the range of a double (about 1.8e308)");

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "core/input_error.hpp"
@@ -83,6 +86,32 @@ TEST(Genome, RejectsMalformedFile) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("CMakeLists.txt:1: malformed JSON: syntax error"), std::string::npos) << e.what();
   }
+}
+
+std::string LoadError(const std::string& path) {
+  try {
+    LoadGenome(path, RefConfig());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Genome, FileWithADuplicateGeneIsRefused) {
+  const std::string path = ::testing::TempDir() + "pdw_genome_duplicate.json";
+  std::ofstream(path) << "{\"genes\": {\n  \"m_h\": 4.0,\n  \"m_h\": 5.0\n}}";
+  EXPECT_EQ(LoadError(path), path + ":3: genes.m_h: duplicate key; each key may appear once in an object");
+  std::filesystem::remove(path);
+}
+
+TEST(Genome, FileWithAHugeNumberADirectoryOrNoEndIsRefused) {
+  const std::string path = ::testing::TempDir() + "pdw_genome_huge.json";
+  std::ofstream(path) << "{\"genes\": {\"m_h\": 1e999}}";
+  EXPECT_EQ(LoadError(path), path + ":1: a number is beyond the range of a double (about 1.8e308)");
+  std::filesystem::remove(path);
+  EXPECT_EQ(LoadError(std::string(PDW_SOURCE_DIR) + "/configs/genomes"),
+            std::string(PDW_SOURCE_DIR) + "/configs/genomes: is a directory; expected a genome file");
+  EXPECT_EQ(LoadError("/dev/zero"), "/dev/zero: larger than 16 MiB; a genome file is a small text file");
 }
 
 TEST(Genome, FixedGenesOverrideOnlyWhatTheConfigFixes) {

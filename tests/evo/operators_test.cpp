@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <map>
+#include <string>
 
+#include "core/input_error.hpp"
 #include "evo/population.hpp"
 
 namespace pdw {
@@ -118,6 +120,62 @@ TEST(Variation, MixedScaleMovesGenesOffZero) {
     moved = m[Gene::c_leg] > 0.0;
   }
   EXPECT_TRUE(moved);
+}
+
+TEST(Variation, RangeScaleMovesEachGeneByAFractionOfItsRange) {
+  Config c = Rates(0.0, 1.0);
+  c.evolution.mutation_scale = MutationScale::kRange;
+  c.evolution.mutation_amount = 0.01;
+  Genome g;
+  for (std::size_t i = 0; i < kGeneCount; ++i) g.values[i] = 0.5 * (c.genes[i].min + c.genes[i].max);
+  RandomStream rng(14, 1, Purpose::kVariation);
+  Genome m = g;
+  Mutate(m, c, rng);
+  for (std::size_t i = 0; i < kGeneCount; ++i) {
+    const GeneBounds& b = c.genes[i];
+    if (!b.evolve) {
+      EXPECT_EQ(m.values[i], g.values[i]) << kGenes[i].name;
+      continue;
+    }
+    // p_m = 1: every evolving gene moves by exactly M of its range, whatever its value.
+    EXPECT_NEAR(std::abs(m.values[i] - g.values[i]), 0.01 * (b.max - b.min), 1e-12 * (b.max - b.min)) << kGenes[i].name;
+  }
+}
+
+TEST(Variation, MixedScaleUsesTheValueForGenesWhoseRangeExcludesZero) {
+  Config c = Rates(0.0, 1.0);
+  c.evolution.mutation_scale = MutationScale::kMixed;
+  Genome g;
+  g[Gene::m_h] = 4.0;     // range [1, 10]: by value, +-0.4
+  g[Gene::r_ini] = 1.0;   // range [-5, 5] spans zero: by range, +-1.0
+  RandomStream rng(15, 1, Purpose::kVariation);
+  Genome m = g;
+  Mutate(m, c, rng);
+  EXPECT_NEAR(std::abs(m[Gene::m_h] - 4.0), 0.4, 1e-12);
+  EXPECT_NEAR(std::abs(m[Gene::r_ini] - 1.0), 1.0, 1e-12);
+}
+
+std::string GaError(const Config& c) {
+  try {
+    ValidateForGa(c);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Population, TheGaRefusesAPopulationNotAMultipleOfFour) {
+  const Config parsed = ParseConfig("evolution:\n  population: 34\n", "odd.yaml");
+  EXPECT_EQ(GaError(parsed),
+            "odd.yaml:2: evolution.population: 34 is not a multiple of 4 (the GA pairs P/2 parents to make P/2 offspring)");
+  Config built = Config::Defaults();
+  built.evolution.population = 18;
+  EXPECT_EQ(GaError(built), "evolution.population: 18 is not a multiple of 4 (the GA pairs P/2 parents to make P/2 offspring)");
+  built.evolution.population = 20;
+  EXPECT_EQ(GaError(built), "");
+  // The GA runs the generic checks too.
+  built.world.gravity = 0.0;
+  EXPECT_EQ(GaError(built), "world.gravity: 0 is out of range [0.1, 30] m s^-2");
 }
 
 TEST(Population, NextGenerationKeepsParentsAndPairsThemAtRandom) {
