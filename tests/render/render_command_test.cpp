@@ -132,7 +132,7 @@ TEST_F(RenderCommand, OtherRejectedOptionsNameTheProblem) {
   const std::string ref = "--genome " + genome_ + " --config " + Path("short.yaml");
   ExpectInputError(ref + " --filmstrip", Path("x.mp4"), "--filmstrip: makes a picture");
   ExpectInputError("--genome " + genome_, Path("x.png"), "--genome and --config go together");
-  ExpectInputError(ref + " --fps 0", Path("x.mp4"), "--fps: must be in [1, 240]");
+  ExpectInputError(ref + " --fps 0", Path("x.mp4"), "--fps: 0 is out of range [1, 240]");
   ExpectInputError(ref + " --time 99", Path("x.png"), "--time: outside the life");
   ExpectInputError("--trajectory " + Path("none.jsonl"), Path("x.png"), "cannot open the trajectory file");
   ExpectInputError(ref + " --generation 2", Path("x.png"), "--generation: needs --run");
