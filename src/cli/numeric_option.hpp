@@ -68,6 +68,8 @@ CLI::Option* AddNumericOption(CLI::App* cmd, const std::string& name, T& value, 
   range.precision(10);
   range << "[" << +lo << ", " << +hi << "]" << (unit.empty() ? "" : " ") << unit;
   CLI::Option* option = cmd->add_option(name, value, description + " (range " + range.str() + ")");
+  // NOTE: not CLI::Range: it judges the value after CLI11 has converted the text, when "-1" has
+  // already wrapped to 2^64-1 in an unsigned and "nan" compares false with everything.
   option->check(CLI::Validator([lo, hi, unit](std::string& text) { return CheckNumber<T>(text, lo, hi, unit); },
                                "", "range"));
   return option;
