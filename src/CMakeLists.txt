@@ -10,6 +10,7 @@ add_library(pdw_core
   core/genes.cpp
   core/config.cpp
   core/genome.cpp
+  core/input_file.cpp
   util/atomic_file.cpp
 )
 add_library(pdw::core ALIAS pdw_core)
