@@ -27,6 +27,8 @@ target_link_libraries(pdw_core
   PUBLIC PkgConfig::ODE Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE yaml-cpp pdw_options)
 
+add_subdirectory(mpi)  # pdw::mpi: the launcher's environment and, when MPI is found, the MPI backend
+
 add_executable(pdw
   cli/main.cpp
   cli/simulate_command.cpp
@@ -34,6 +36,6 @@ add_executable(pdw
   cli/render_command.cpp
   cli/report_command.cpp
 )
-target_link_libraries(pdw PRIVATE pdw::core CLI11::CLI11 pdw_options)
+target_link_libraries(pdw PRIVATE pdw::core pdw::mpi CLI11::CLI11 pdw_options)
 set_target_properties(pdw PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(pdw PRIVATE pdw::reports)  # pdw report (reports/)

@@ -31,3 +31,6 @@ endif()
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${_core_test_env}")
 add_subdirectory(reports)
 add_subdirectory(render)  # render_tests (tests/render/)
+if(PDW_HAVE_MPI)
+  add_subdirectory(mpi)  # mpi_tests (tests/mpi/): pdw evolve under mpirun
+endif()

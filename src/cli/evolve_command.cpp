@@ -1,4 +1,5 @@
-// pdw evolve: the paper's genetic algorithm, on every core, resumable.
+// pdw evolve: the paper's genetic algorithm, on every core, resumable; under mpirun or srun, on
+// every rank of the job (rank 0 searches and writes the run, the others evaluate).
 
 #include <unistd.h>
 
@@ -9,13 +10,26 @@
 #include "cli/commands.hpp"
 #include "core/config.hpp"
 #include "core/input_error.hpp"
+#include "evo/evaluator.hpp"
 #include "evo/evolution.hpp"
+#include "mpi/launcher.hpp"
+#ifdef PDW_WITH_MPI
+#include "mpi/mpi_backend.hpp"
+#include "mpi/mpi_session.hpp"
+#endif
 
 namespace pdw::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
 extern "C" void OnInterrupt(int) { g_stop.store(true); }
+
+struct EvolveArgs {
+  std::string config, out;
+  int workers = 0;  // 0: the default (all cores, shared among the ranks on a node)
+  std::uint64_t seed = 0;
+  bool seed_given = false, resume = false;
+};
 
 void PrintProgress(const GenerationReport& r, bool terminal) {
   const double rate = r.wall_time > 0 ? r.counts.evaluated / r.wall_time : 0.0;
@@ -41,51 +55,83 @@ void PrintProgress(const GenerationReport& r, bool terminal) {
   std::fflush(stderr);
 }
 
+/// The search itself (rank 0, or the only process): reads the config, runs, reports. Bad input
+/// throws InputError before the banner, so a refusal is one line.
+int RunEvolution(const EvolveArgs& args, EvaluationBackend& backend) {
+  Config config = LoadConfig(args.config);
+  if (args.seed_given) config.evolution.seed = args.seed;
+  EvolveOptions o;
+  o.out_dir = args.out;
+  o.resume = args.resume;
+  const bool terminal = ::isatty(STDERR_FILENO);
+  EvolveHooks hooks;
+  hooks.on_generation = [terminal](const GenerationReport& g) { PrintProgress(g, terminal); };
+  hooks.on_start = [&] {
+    std::fprintf(stderr, "pdw evolve: %s -> %s, P=%d, G=%d, seed %llu, %s%s\n", args.config.c_str(),
+                 o.out_dir.c_str(), config.evolution.population, config.evolution.generations,
+                 static_cast<unsigned long long>(config.evolution.seed), backend.Describe().c_str(),
+                 o.resume ? ", resuming" : "");
+  };
+  const EvolveOutcome r = Evolve(config, o, backend, g_stop, hooks);
+  if (r.already_finished) {
+    std::fprintf(stderr, "pdw evolve: the run is already complete (%s)\n", r.stop_reason.c_str());
+    return 0;
+  }
+  if (r.interrupted) {
+    std::fprintf(stderr, "\npdw evolve: interrupted; continue with --resume\n");
+    return 130;
+  }
+  std::fprintf(stderr, "pdw evolve: done (%s); champion fitness %.6g, %d steps\n", r.stop_reason.c_str(),
+               r.state.champion ? r.state.champion->result.fitness : 0.0,
+               r.state.champion ? r.state.champion->result.steps : 0);
+  if (const std::string w = backend.WorkReport(); !w.empty()) std::fprintf(stderr, "pdw evolve: %s\n", w.c_str());
+  return 0;
+}
+
+int RunCommand(const EvolveArgs& args) {
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+  const LaunchInfo launch = LauncherEnvironment();
+  if (IsParallelLaunch(launch)) {
+#ifdef PDW_WITH_MPI
+    MpiSession session;
+    const int workers = args.workers > 0 ? args.workers : session.DefaultWorkers();  // collective
+    if (session.rank() != 0) {
+      ServeEvaluations(session, workers, g_stop);
+      return 0;
+    }
+    // NOTE: made before the config is read: its destructor releases the other ranks, also when
+    // rank 0 refuses bad input, which every rank then leaves with rank 0's one line and exit code.
+    MpiBackend backend(session, workers);
+    return RunEvolution(args, backend);
+#else
+    // Every rank would run its own evolution into the same folder.
+    if (launch.rank != 0) return 2;
+    throw InputError("evolve: launched as " + std::to_string(launch.size) +
+                     " ranks, but this pdw was built without MPI (install libopenmpi-dev and rebuild)");
+#endif
+  }
+  ThreadBackend threads(args.workers > 0 ? args.workers
+                                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  return RunEvolution(args, threads);
+}
+
 }  // namespace
 
 void AddEvolveCommand(CLI::App& app, Action& action) {
-  struct Options {
-    std::string config, out;
-    int workers = 0;
-    std::uint64_t seed = 0;
-    bool seed_given = false, resume = false;
-  };
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<EvolveArgs>();
   CLI::App* cmd = app.add_subcommand("evolve", "Evolve bodies with the paper's genetic algorithm");
   cmd->add_option("--config", opt->config, "Config file (YAML), e.g. configs/quick.yaml")->required();
   cmd->add_option("--out", opt->out, "Run directory to write (docs/run_directory.md)")->required();
-  cmd->add_option("--workers", opt->workers, "Simulation threads (default: all cores)")->check(CLI::Range(1, 4096));
+  cmd->add_option("--workers", opt->workers,
+                  "Simulation threads (per rank under mpirun/srun; default: all cores, shared by the ranks "
+                  "on a node)")
+      ->check(CLI::Range(1, 4096));
   auto* seed = cmd->add_option("--seed", opt->seed, "Run seed (overrides evolution.seed)");
   cmd->add_flag("--resume", opt->resume, "Continue the run in --out from its last checkpoint");
   cmd->callback([opt, seed, &action] {
     opt->seed_given = seed->count() > 0;
-    action = [opt] {
-      Config config = LoadConfig(opt->config);
-      if (opt->seed_given) config.evolution.seed = opt->seed;
-      EvolveOptions o;
-      o.out_dir = opt->out;
-      o.resume = opt->resume;
-      o.workers = opt->workers > 0 ? opt->workers : std::max(1u, std::thread::hardware_concurrency());
-      std::signal(SIGINT, OnInterrupt);
-      std::signal(SIGTERM, OnInterrupt);
-      const bool terminal = ::isatty(STDERR_FILENO);
-      std::fprintf(stderr, "pdw evolve: %s -> %s, P=%d, G=%d, seed %llu, %d workers%s\n", opt->config.c_str(),
-                   o.out_dir.c_str(), config.evolution.population, config.evolution.generations,
-                   static_cast<unsigned long long>(config.evolution.seed), o.workers, o.resume ? ", resuming" : "");
-      const EvolveOutcome r = Evolve(config, o, g_stop, [terminal](const GenerationReport& g) { PrintProgress(g, terminal); });
-      if (r.already_finished) {
-        std::fprintf(stderr, "pdw evolve: the run is already complete (%s)\n", r.stop_reason.c_str());
-        return 0;
-      }
-      if (r.interrupted) {
-        std::fprintf(stderr, "\npdw evolve: interrupted; continue with --resume\n");
-        return 130;
-      }
-      std::fprintf(stderr, "pdw evolve: done (%s); champion fitness %.6g, %d steps\n", r.stop_reason.c_str(),
-                   r.state.champion ? r.state.champion->result.fitness : 0.0,
-                   r.state.champion ? r.state.champion->result.steps : 0);
-      return 0;
-    };
+    action = [opt] { return RunCommand(*opt); };
   });
 }
 

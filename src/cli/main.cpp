@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "core/input_error.hpp"
+#include "mpi/launcher.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"pdw: evolve the bodies of 3D passive dynamic walkers and runners (no motors, no control)", "pdw"};
@@ -16,25 +17,29 @@ int main(int argc, char** argv) {
   pdw::cli::AddEvolveCommand(app, action);
   pdw::cli::AddRenderCommand(app, action);
   pdw::cli::AddReportCommand(app, action);
+  // Under mpirun or srun every rank parses the same command line: only rank 0 speaks, so a bad
+  // command line is refused once. Every rank still exits with the same code.
+  const int rank = pdw::LauncherEnvironment().rank;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return rank == 0 ? app.exit(e) : 0;
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return rank == 0 ? app.exit(e) : 0;
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return rank == 0 ? app.exit(e) : 0;
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "pdw: %s (see pdw --help)\n", e.what());
+    if (rank == 0) std::fprintf(stderr, "pdw: %s (see pdw --help)\n", e.what());
     return 2;
   }
   try {
     return action ? action() : 2;
   } catch (const pdw::InputError& e) {
-    std::fprintf(stderr, "pdw: %s\n", e.what());
+    if (rank == 0) std::fprintf(stderr, "pdw: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pdw: error: %s\n", e.what());
+    if (rank == 0) std::fprintf(stderr, "pdw: error: %s\n", e.what());
+    else std::fprintf(stderr, "pdw: rank %d: error: %s\n", rank, e.what());
     return 1;
   }
 }

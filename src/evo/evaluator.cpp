@@ -1,5 +1,6 @@
 #include "evo/evaluator.hpp"
 
+#include <cassert>
 #include <thread>
 #include <unordered_map>
 #include <vector>
@@ -8,8 +9,41 @@
 
 namespace pdw {
 
-bool EvaluatePopulation(Population& pop, const Population& known, const Config& config, int workers,
-                        const std::atomic<bool>& stop, EvaluationCounts& counts) {
+ThreadBackend::ThreadBackend(int workers) : workers_(std::max(1, workers)) {}
+
+std::string ThreadBackend::Describe() const {
+  return std::to_string(workers_) + (workers_ == 1 ? " worker" : " workers");
+}
+
+bool ThreadBackend::EvaluateAll(std::span<const Config> configs, std::span<const EvaluationTask> tasks,
+                                std::span<Evaluation> results, const std::atomic<bool>& stop) {
+  assert(results.size() == tasks.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> gave_up{false};
+  auto work = [&] {
+    for (std::size_t k = next++; k < tasks.size() && !stop.load(); k = next++) {
+      const EvaluationTask& t = tasks[k];
+      assert(t.config >= 0 && static_cast<std::size_t>(t.config) < configs.size());
+      std::optional<Evaluation> r = EvaluateUnlessStopped(t.genome, configs[t.config], stop);
+      if (!r) {
+        gave_up = true;
+        return;
+      }
+      results[k] = *r;
+    }
+  };
+  const int threads = std::max(1, std::min<int>(workers_, static_cast<int>(tasks.size())));
+  if (threads == 1) {
+    work();
+  } else {
+    std::vector<std::jthread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
+  }
+  return !gave_up.load() && !stop.load();
+}
+
+bool EvaluatePopulation(Population& pop, const Population& known, const Config& config,
+                        EvaluationBackend& backend, const std::atomic<bool>& stop, EvaluationCounts& counts) {
   counts = {};
   // Results already known, by genome hash (checked for exact equality, not only the hash).
   std::unordered_multimap<std::uint64_t, const Individual*> seen;
@@ -49,24 +83,16 @@ bool EvaluatePopulation(Population& pop, const Population& known, const Config& 
     todo.push_back(i);
   }
 
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t k = next++; k < todo.size() && !stop.load(); k = next++) {
-      Individual& ind = pop[todo[k]];
-      std::optional<Evaluation> result = EvaluateUnlessStopped(ind.genome, config, stop);
-      if (!result) return;
-      ind.result = *result;
-      ind.evaluated = true;
-    }
-  };
-  const int threads = std::max(1, std::min<int>(workers, static_cast<int>(todo.size())));
-  if (threads == 1) {
-    work();
-  } else {
-    std::vector<std::jthread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
-  }
+  std::vector<EvaluationTask> tasks;
+  tasks.reserve(todo.size());
+  for (std::size_t i : todo) tasks.push_back({pop[i].genome, 0});
+  std::vector<Evaluation> results(tasks.size());
+  if (!tasks.empty() && !backend.EvaluateAll(std::span(&config, 1), tasks, results, stop)) return false;
   if (stop.load()) return false;
+  for (std::size_t k = 0; k < todo.size(); ++k) {
+    pop[todo[k]].result = results[k];
+    pop[todo[k]].evaluated = true;
+  }
   counts.evaluated = static_cast<int>(todo.size());
   for (auto [dup, first] : copies) {
     pop[dup].result = pop[first].result;
@@ -74,6 +100,12 @@ bool EvaluatePopulation(Population& pop, const Population& known, const Config& 
     ++counts.reused;
   }
   return true;
+}
+
+bool EvaluatePopulation(Population& pop, const Population& known, const Config& config, int workers,
+                        const std::atomic<bool>& stop, EvaluationCounts& counts) {
+  ThreadBackend threads(workers);
+  return EvaluatePopulation(pop, known, config, threads, stop, counts);
 }
 
 }  // namespace pdw

@@ -1,13 +1,60 @@
 #pragma once
-// Evaluates a population on worker threads. Which thread simulates which body never matters:
-// each result is a pure function of (genome, config) and is stored at the individual's index.
+// Evaluating many bodies: the dedup/reuse of identical genomes (EvaluatePopulation, here and nowhere
+// else) and the backend seam that simulates the list of genomes left over. A backend runs the
+// evaluations on threads (ThreadBackend) or on other processes (MpiBackend, src/mpi/); which thread
+// or rank simulates which body never matters: each result is a pure function of (genome, config),
+// made by EvaluateUnlessStopped (sim/evaluate.hpp), and is placed at its task's index.
 
 #include <atomic>
+#include <span>
+#include <string>
 
 #include "core/config.hpp"
+#include "core/genome.hpp"
 #include "evo/population.hpp"
+#include "sim/evaluation.hpp"
 
 namespace pdw {
+
+/// One evaluation to make: `genome` in the config at index `config` of the list handed over with it
+/// (an evolution has one config; a slope sweep or a robustness study has one per variant).
+struct EvaluationTask {
+  Genome genome;
+  int config = 0;  ///< index into the configs passed to EvaluationBackend::EvaluateAll (>= 0)
+};
+
+/// Where evaluations run. Implementations are used from one thread at a time.
+class EvaluationBackend {
+ public:
+  virtual ~EvaluationBackend() = default;
+
+  /// Evaluates every task: results[i] is the evaluation of tasks[i] (results.size() == tasks.size()).
+  /// Returns false once `stop` is set (Ctrl-C, SIGTERM) or a peer stopped; the results are then
+  /// partly written and must not be used. Every task's config index must lie in `configs`.
+  virtual bool EvaluateAll(std::span<const Config> configs, std::span<const EvaluationTask> tasks,
+                           std::span<Evaluation> results, const std::atomic<bool>& stop) = 0;
+
+  /// What does the work, for banners: "4 workers", "3 ranks (2 evaluating, 4 workers in all)".
+  virtual std::string Describe() const = 0;
+
+  /// How the evaluations made so far were spread, for the closing line ("" when there is nothing
+  /// to say, as for threads).
+  virtual std::string WorkReport() const { return ""; }
+};
+
+/// Evaluations on `workers` threads of this process (>= 1), handed out one at a time as threads
+/// become free (evaluation times differ by a factor of a thousand).
+class ThreadBackend final : public EvaluationBackend {
+ public:
+  explicit ThreadBackend(int workers);
+  bool EvaluateAll(std::span<const Config> configs, std::span<const EvaluationTask> tasks,
+                   std::span<Evaluation> results, const std::atomic<bool>& stop) override;
+  std::string Describe() const override;
+  int workers() const { return workers_; }
+
+ private:
+  int workers_;
+};
 
 struct EvaluationCounts {
   int evaluated = 0;  ///< simulated now
@@ -15,8 +62,13 @@ struct EvaluationCounts {
 };
 
 /// Gives every individual without a result one: copied from an identical genome in `known` (the
-/// previous generation) or earlier in `pop`, else simulated on `workers` threads (>= 1).
-/// Returns false, leaving `pop` partly evaluated, if `stop` became true (Ctrl-C).
+/// previous generation) or earlier in `pop`, else evaluated by `backend` (each distinct genome once).
+/// Returns false, leaving the individuals that needed a simulation without a result, if `stop`
+/// became true (Ctrl-C) or a peer stopped.
+bool EvaluatePopulation(Population& pop, const Population& known, const Config& config,
+                        EvaluationBackend& backend, const std::atomic<bool>& stop, EvaluationCounts& counts);
+
+/// As above on a ThreadBackend of `workers` threads (>= 1).
 bool EvaluatePopulation(Population& pop, const Population& known, const Config& config, int workers,
                         const std::atomic<bool>& stop, EvaluationCounts& counts);
 

@@ -7,8 +7,8 @@
 
 namespace pdw {
 
-EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, const std::atomic<bool>& stop,
-                     const std::function<void(const GenerationReport&)>& on_generation) {
+EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, EvaluationBackend& backend,
+                     const std::atomic<bool>& stop, const EvolveHooks& hooks) {
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
   EvolveOutcome out;
@@ -21,6 +21,7 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, const s
     out.stop_reason = state.stop_reason;
     return out;
   }
+  if (hooks.on_start) hooks.on_start();
   const EvolutionDef& e = config.evolution;
   while (true) {
     const int g = state.generation + 1;
@@ -28,7 +29,7 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, const s
     Population pop = g == 0 ? InitialPopulation(config, state.next_id)
                             : NextGeneration(state.population, config, g, state.next_id);
     EvaluationCounts counts;
-    if (!EvaluatePopulation(pop, state.population, config, options.workers, stop, counts)) {
+    if (!EvaluatePopulation(pop, state.population, config, backend, stop, counts)) {
       out.interrupted = true;
       out.stop_reason = "interrupted";
       return out;
@@ -55,8 +56,8 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, const s
     state.finished = !state.stop_reason.empty();
     GenerationSummary summary{g, counts, std::chrono::duration<double>(Clock::now() - gen_start).count()};
     run.WriteGeneration(state.population, summary, state);
-    if (on_generation) {
-      on_generation({g, e.generations, counts, summary.wall_time, elapsed, best->result.fitness, most_steps,
+    if (hooks.on_generation) {
+      hooks.on_generation({g, e.generations, counts, summary.wall_time, elapsed, best->result.fitness, most_steps,
                      state.champion->result.fitness});
     }
     if (state.finished) {
@@ -74,6 +75,12 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, const s
       return out;
     }
   }
+}
+
+EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, const std::atomic<bool>& stop,
+                     const std::function<void(const GenerationReport&)>& on_generation) {
+  ThreadBackend threads(options.workers);
+  return Evolve(config, options, threads, stop, {{}, on_generation});
 }
 
 }  // namespace pdw

@@ -6,13 +6,14 @@
 #include <string>
 
 #include "core/config.hpp"
+#include "evo/evaluator.hpp"
 #include "evo/run_directory.hpp"
 
 namespace pdw {
 
 struct EvolveOptions {
   std::string out_dir;
-  int workers = 1;      ///< threads that simulate (>= 1)
+  int workers = 1;      ///< threads that simulate (>= 1), when Evolve makes the backend itself
   bool resume = false;
 };
 
@@ -34,8 +35,21 @@ struct EvolveOutcome {
   RunState state;
 };
 
-/// Runs (or resumes) an evolution. `on_generation` is called after each generation is on disk.
-/// Setting `stop` abandons the generation in progress; the last checkpoint stays valid.
+struct EvolveHooks {
+  /// Called once the run directory is open and checked, before any evaluation: a banner printed
+  /// here never precedes a refusal of bad input.
+  std::function<void()> on_start;
+  /// Called after each generation is on disk.
+  std::function<void(const GenerationReport&)> on_generation;
+};
+
+/// Runs (or resumes) an evolution, its evaluations on `backend` (threads or MPI ranks; the results
+/// do not depend on which). Setting `stop` abandons the generation in progress; the last
+/// checkpoint stays valid. Throws InputError for a run directory it must not write or resume.
+EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, EvaluationBackend& backend,
+                     const std::atomic<bool>& stop, const EvolveHooks& hooks);
+
+/// As above on a ThreadBackend of `options.workers` threads.
 EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, const std::atomic<bool>& stop,
                      const std::function<void(const GenerationReport&)>& on_generation = {});
 

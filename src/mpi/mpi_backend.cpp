@@ -1,0 +1,284 @@
+#include "mpi/mpi_backend.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <thread>
+#include <type_traits>
+
+namespace pdw {
+namespace {
+
+// Messages between rank 0 and one other rank. MPI keeps them in order between a pair of ranks, so a
+// stop that crossed a finished batch's results is read (and ignored) before the next batch.
+enum Tag : int {
+  kConfigs = 1,  ///< 0 -> rank: the configs tasks refer to, each as (uint64 length, YAML text)
+  kBatch = 2,    ///< 0 -> rank: EvaluationTask[]
+  kResults = 3,  ///< rank -> 0: Evaluation[], one per task of the batch; empty when abandoned
+  kStop = 4,     ///< 0 -> rank: abandon the batch in hand
+  kQuit = 5,     ///< 0 -> rank: leave ServeEvaluations
+};
+
+// NOTE: tasks and results travel as raw bytes: every rank runs the same pdw binary on the same
+// architecture (a homogeneous job), so the bytes are the values, bit for bit, at no encoding cost.
+static_assert(std::is_trivially_copyable_v<EvaluationTask>);
+static_assert(std::is_trivially_copyable_v<Evaluation>);
+
+// After a stop, how long rank 0 waits for the ranks to hand back their batches; a rank that has
+// not answered by then is taken to be dead or hung, and the job is aborted naming it.
+constexpr auto kDrainTimeout = std::chrono::seconds(10);
+
+/// Waits between polls of MPI without holding a core: OpenMPI's blocking calls spin, which would
+/// take a core from the evaluation threads on the same node. Right after a message it only yields
+/// (answers within microseconds); once idle for a millisecond it sleeps 100 us at a time.
+class IdlePoll {
+ public:
+  void Activity() { last_ = Clock::now(); }
+  void Wait() {
+    if (Clock::now() - last_ < std::chrono::milliseconds(1)) {
+      std::this_thread::yield();
+    } else {
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+    }
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point last_ = Clock::now();
+};
+
+std::string EncodeConfigs(const std::vector<std::string>& yaml) {
+  std::string out;
+  for (const std::string& y : yaml) {
+    const std::uint64_t n = y.size();
+    out.append(reinterpret_cast<const char*>(&n), sizeof n);
+    out += y;
+  }
+  return out;
+}
+
+std::vector<Config> DecodeConfigs(const std::vector<char>& msg) {
+  std::vector<Config> configs;
+  std::size_t at = 0;
+  while (at + sizeof(std::uint64_t) <= msg.size()) {
+    std::uint64_t n = 0;
+    std::memcpy(&n, msg.data() + at, sizeof n);
+    at += sizeof n;
+    assert(at + n <= msg.size());
+    const std::string yaml(msg.data() + at, n);
+    at += n;
+    configs.push_back(ParseConfig(yaml, "the config from rank 0"));
+    // The evaluation is a function of the config: the copy must be the same config, exactly.
+    assert(ToYaml(configs.back()) == yaml);
+  }
+  return configs;
+}
+
+[[noreturn]] void AbortJob(const std::string& why) {
+  std::fprintf(stderr, "pdw: %s\n", why.c_str());
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, 1);
+  std::abort();  // MPI_Abort does not return
+}
+
+}  // namespace
+
+int BatchSize(int tasks, int ranks, int threads) {
+  const int per_rank = (tasks + ranks - 1) / std::max(1, ranks);
+  int b = (tasks + 4 * ranks - 1) / std::max(1, 4 * ranks);
+  b = std::min(b, 8 * threads);
+  b = std::max(b, std::min(threads, per_rank));
+  return std::max(1, b);
+}
+
+MpiBackend::MpiBackend(const MpiSession& session, int local_workers)
+    : session_(session), local_(local_workers), threads_(session.size(), 0), evaluated_(session.size(), 0) {
+  assert(session.rank() == 0);
+  const int mine = 0;
+  MPI_Gather(&mine, 1, MPI_INT, threads_.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+}
+
+MpiBackend::~MpiBackend() {
+  for (int r = 1; r < session_.size(); ++r) MPI_Send(nullptr, 0, MPI_BYTE, r, kQuit, MPI_COMM_WORLD);
+}
+
+std::string MpiBackend::Describe() const {
+  if (session_.size() == 1) return local_.Describe();
+  int all = 0;
+  for (int t : threads_) all += t;
+  return std::to_string(session_.size()) + " ranks (" + std::to_string(session_.size() - 1) + " evaluating, " +
+         std::to_string(all) + " workers in all)";
+}
+
+std::string MpiBackend::WorkReport() const {
+  if (session_.size() == 1) return "";
+  std::string s = "evaluations by rank:";
+  for (int r = 1; r < session_.size(); ++r) s += (r > 1 ? ", " : " ") + std::to_string(r) + ": " + std::to_string(evaluated_[r]);
+  return s + " (" + std::to_string(batches_) + " batches)";
+}
+
+void MpiBackend::SendConfigs(std::span<const Config> configs) {
+  std::vector<std::string> yaml;
+  for (const Config& c : configs) yaml.push_back(ToYaml(c));
+  if (yaml == sent_configs_) return;
+  const std::string msg = EncodeConfigs(yaml);
+  for (int r = 1; r < session_.size(); ++r) {
+    MPI_Send(msg.data(), static_cast<int>(msg.size()), MPI_BYTE, r, kConfigs, MPI_COMM_WORLD);
+  }
+  sent_configs_ = std::move(yaml);
+}
+
+bool MpiBackend::EvaluateAll(std::span<const Config> configs, std::span<const EvaluationTask> tasks,
+                             std::span<Evaluation> results, const std::atomic<bool>& stop) {
+  assert(results.size() == tasks.size());
+  const int ranks = session_.size();
+  if (ranks == 1) return local_.EvaluateAll(configs, tasks, results, stop);
+  SendConfigs(configs);
+
+  struct Slot {
+    std::size_t first = 0, count = 0;  // the batch in hand: tasks[first, first + count)
+    std::vector<Evaluation> buffer;
+    bool busy = false;
+  };
+  std::vector<Slot> slots(ranks);
+  std::vector<MPI_Request> requests(ranks - 1, MPI_REQUEST_NULL);  // requests[r - 1]: rank r's results
+  std::size_t next = 0;
+  auto dispatch = [&](int r) {
+    if (next >= tasks.size()) return;
+    Slot& s = slots[r];
+    s.first = next;
+    s.count = std::min<std::size_t>(BatchSize(static_cast<int>(tasks.size()), ranks - 1, threads_[r]),
+                                    tasks.size() - next);
+    s.buffer.resize(s.count);
+    s.busy = true;
+    next += s.count;
+    MPI_Irecv(s.buffer.data(), static_cast<int>(s.count * sizeof(Evaluation)), MPI_BYTE, r, kResults,
+              MPI_COMM_WORLD, &requests[r - 1]);
+    MPI_Send(tasks.data() + s.first, static_cast<int>(s.count * sizeof(EvaluationTask)), MPI_BYTE, r, kBatch,
+             MPI_COMM_WORLD);
+  };
+  for (int r = 1; r < ranks; ++r) dispatch(r);
+
+  bool stopping = false, abandoned = false;
+  auto deadline = std::chrono::steady_clock::now();
+  IdlePoll poll;
+  auto busy = [&] { return std::any_of(slots.begin(), slots.end(), [](const Slot& s) { return s.busy; }); };
+  while (busy()) {
+    int index = MPI_UNDEFINED, done = 0;
+    MPI_Status status;
+    MPI_Testany(ranks - 1, requests.data(), &index, &done, &status);
+    if (done && index != MPI_UNDEFINED) {
+      const int r = index + 1;
+      Slot& s = slots[r];
+      int bytes = 0;
+      MPI_Get_count(&status, MPI_BYTE, &bytes);
+      s.busy = false;
+      if (static_cast<std::size_t>(bytes) == s.count * sizeof(Evaluation)) {
+        std::copy(s.buffer.begin(), s.buffer.end(), results.begin() + static_cast<std::ptrdiff_t>(s.first));
+        evaluated_[r] += static_cast<long long>(s.count);
+        ++batches_;
+      } else {
+        abandoned = true;  // the rank was stopped by a signal of its own
+      }
+      if (!stopping && !abandoned) dispatch(r);
+      poll.Activity();
+      continue;
+    }
+    if (!stopping && (abandoned || stop.load())) {
+      stopping = true;
+      deadline = std::chrono::steady_clock::now() + kDrainTimeout;
+      for (int r = 1; r < ranks; ++r) {
+        if (slots[r].busy) MPI_Send(nullptr, 0, MPI_BYTE, r, kStop, MPI_COMM_WORLD);
+      }
+    }
+    if (stopping && std::chrono::steady_clock::now() > deadline) {
+      for (int r = 1; r < ranks; ++r) {
+        if (slots[r].busy) {
+          AbortJob("rank " + std::to_string(r) + " did not hand back its batch within " +
+                   std::to_string(kDrainTimeout.count()) + " s of the stop; ending the job (the last checkpoint is intact)");
+        }
+      }
+    }
+    poll.Wait();
+  }
+  return !stopping && !abandoned && !stop.load();
+}
+
+void ServeEvaluations(const MpiSession& session, int workers, const std::atomic<bool>& stop) {
+  assert(session.rank() != 0);
+  MPI_Gather(&workers, 1, MPI_INT, nullptr, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  ThreadBackend threads(workers);
+  std::vector<Config> configs;
+  IdlePoll poll;
+  while (true) {
+    int waiting = 0;
+    MPI_Status status;
+    MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
+    if (!waiting) {
+      poll.Wait();
+      continue;
+    }
+    int bytes = 0;
+    MPI_Get_count(&status, MPI_BYTE, &bytes);
+    std::vector<char> msg(static_cast<std::size_t>(bytes));
+    MPI_Recv(msg.data(), bytes, MPI_BYTE, 0, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    poll.Activity();
+    if (status.MPI_TAG == kQuit) return;
+    if (status.MPI_TAG == kStop) continue;  // it crossed the results of the batch it was meant for
+    if (status.MPI_TAG == kConfigs) {
+      configs = DecodeConfigs(msg);
+      continue;
+    }
+    assert(status.MPI_TAG == kBatch);
+    std::vector<EvaluationTask> tasks(msg.size() / sizeof(EvaluationTask));
+    std::memcpy(tasks.data(), msg.data(), tasks.size() * sizeof(EvaluationTask));
+    for (const EvaluationTask& t : tasks) {
+      if (t.config < 0 || static_cast<std::size_t>(t.config) >= configs.size()) {
+        AbortJob("rank " + std::to_string(session.rank()) + " was sent a task for config " +
+                 std::to_string(t.config) + " of " + std::to_string(configs.size()));
+      }
+    }
+    std::vector<Evaluation> results(tasks.size());
+    std::atomic<bool> batch_stop{stop.load()};
+    std::mutex m;
+    std::condition_variable cv;
+    bool finished = false, complete = false;
+    // The evaluation threads never call MPI (MPI_THREAD_FUNNELED): this thread listens for a stop
+    // from rank 0 and for this process's own signal while they work.
+    std::jthread evaluating([&] {
+      const bool ok = threads.EvaluateAll(configs, tasks, results, batch_stop);
+      std::lock_guard lock(m);
+      complete = ok;
+      finished = true;
+      cv.notify_one();
+    });
+    std::unique_lock lock(m);
+    while (!cv.wait_for(lock, std::chrono::microseconds(200), [&] { return finished; })) {
+      if (stop.load()) batch_stop = true;
+      int stop_sent = 0;
+      MPI_Iprobe(0, kStop, MPI_COMM_WORLD, &stop_sent, MPI_STATUS_IGNORE);
+      if (stop_sent) {
+        MPI_Recv(nullptr, 0, MPI_BYTE, 0, kStop, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        batch_stop = true;
+      }
+    }
+    lock.unlock();
+    evaluating.join();
+    if (complete) {
+      MPI_Send(results.data(), static_cast<int>(results.size() * sizeof(Evaluation)), MPI_BYTE, 0, kResults,
+               MPI_COMM_WORLD);
+    } else {
+      MPI_Send(nullptr, 0, MPI_BYTE, 0, kResults, MPI_COMM_WORLD);
+    }
+    poll.Activity();
+  }
+}
+
+}  // namespace pdw

@@ -1,0 +1,303 @@
+// pdw evolve under mpirun: the same run files for any number of ranks and threads, a resume under
+// another rank count, a rank killed mid-run, SIGTERM, and bad input refused once. Every test runs
+// the pdw binary as a user would, oversubscribed on this machine.
+
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "support/command.hpp"
+
+namespace fs = std::filesystem;
+using pdw::testing_support::RunCommand;
+
+namespace {
+
+// Small enough for seconds a run, large enough that generations overlap several batches per rank:
+// P = 16 with four generations, bodies of up to 2 s of simulated life.
+constexpr const char* kTinyRun =
+    "world: {slope_deg: 10}\n"
+    "simulation: {max_time: 2}\n"
+    "evolution: {population: 16, generations: 5, seed: 11}\n";
+
+// A longer run for the interruption tests: they must catch it between its first and last checkpoint.
+constexpr const char* kLongerRun =
+    "world: {slope_deg: 10}\n"
+    "simulation: {max_time: 4}\n"
+    "evolution: {population: 24, generations: 12, seed: 12}\n";
+
+fs::path Scratch() {
+  static const fs::path d = fs::temp_directory_path() / ("pdw_mpi_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+fs::path WriteConfig(const std::string& name, const char* text) {
+  const fs::path p = Scratch() / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path d = Scratch() / name;
+  fs::remove_all(d);
+  return d;
+}
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int Lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+/// generations.csv without its last column (wall_time, the one figure that is not reproducible).
+std::string WithoutWallTime(const std::string& csv) {
+  std::stringstream in(csv), out;
+  std::string line;
+  while (std::getline(in, line)) out << line.substr(0, line.rfind(',')) << "\n";
+  return out.str();
+}
+
+void ExpectSameRun(const fs::path& a, const fs::path& b) {
+  ASSERT_TRUE(fs::exists(b / "champion.json")) << b;
+  EXPECT_EQ(Read(a / "individuals.csv"), Read(b / "individuals.csv")) << a << " vs " << b;
+  EXPECT_EQ(Read(a / "champion.json"), Read(b / "champion.json")) << a << " vs " << b;
+  EXPECT_EQ(Read(a / "config.yaml"), Read(b / "config.yaml")) << a << " vs " << b;
+  EXPECT_EQ(WithoutWallTime(Read(a / "generations.csv")), WithoutWallTime(Read(b / "generations.csv")))
+      << a << " vs " << b;
+}
+
+/// The checkpoint's state but for generations_bytes (the length of generations.csv, which holds
+/// wall_time); the checksum covers that too, so it is left out with it.
+nlohmann::json CheckpointState(const fs::path& run) {
+  nlohmann::json j = nlohmann::json::parse(Read(run / "checkpoint.json"));
+  nlohmann::json state = j.at("state");
+  EXPECT_TRUE(state.contains("generations_bytes"));
+  state.erase("generations_bytes");
+  return state;
+}
+
+std::string Pdw() { return PDW_BINARY; }
+
+/// The evaluations generations.csv counts (its second column), summed over the run.
+int EvaluatedInRun(const fs::path& run) {
+  std::stringstream in(Read(run / "generations.csv"));
+  std::string line;
+  std::getline(in, line);
+  int sum = 0;
+  while (std::getline(in, line)) sum += std::stoi(line.substr(line.find(',') + 1));
+  return sum;
+}
+
+/// The closing "evaluations by rank" line: every evaluating rank did some of the work, rank 0 none,
+/// and the counts add up to what the run evaluated (no batch lost or counted twice).
+void ExpectEveryRankEvaluated(const std::string& out, int ranks, const fs::path& run) {
+  const std::size_t at = out.find("evaluations by rank:");
+  ASSERT_NE(at, std::string::npos) << out;
+  std::stringstream line(out.substr(at + 20, out.find('\n', at) - at - 20));
+  int sum = 0;
+  for (int r = 1; r < ranks; ++r) {
+    int rank = 0, count = 0;
+    char colon = 0, comma = 0;
+    line >> rank >> colon >> count;
+    if (r + 1 < ranks) line >> comma;
+    EXPECT_EQ(rank, r) << out;
+    EXPECT_GT(count, 0) << "rank " << r << " evaluated nothing\n" << out;
+    sum += count;
+  }
+  EXPECT_EQ(sum, EvaluatedInRun(run)) << out;
+}
+
+/// mpirun with N ranks on this one machine (more ranks than cores).
+std::string Mpirun(int ranks, const std::string& flags = "") {
+  return std::string(PDW_MPIEXEC) + " --oversubscribe " + flags + "-np " + std::to_string(ranks) + " ";
+}
+
+std::string Evolve(const fs::path& config, const fs::path& out, int workers, bool resume = false) {
+  return Pdw() + " evolve --config " + config.string() + " --out " + out.string() + " --workers " +
+         std::to_string(workers) + (resume ? " --resume" : "");
+}
+
+/// The threads-only run every MPI run is held against (made once per test program).
+const fs::path& ThreadsReference() {
+  static const fs::path d = [] {
+    const fs::path out = FreshDir("threads_w1");
+    const auto r = RunCommand(Evolve(WriteConfig("tiny.yaml", kTinyRun), out, 1));
+    EXPECT_EQ(r.code, 0) << r.out;
+    return out;
+  }();
+  return d;
+}
+
+/// A command started in the background, its output in a file; for the tests that signal it.
+struct Background {
+  pid_t pid = -1;
+  fs::path log;
+
+  Background(const std::string& command, const fs::path& log_file, const std::string& tag) : log(log_file) {
+    pid = fork();
+    if (pid == 0) {
+      setpgid(0, 0);
+      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+      setenv("PDW_MPI_TEST_TAG", tag.c_str(), 1);  // finds this job's ranks in /proc
+      execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+  /// Waits for the command's end: its exit code, or -signal.
+  int Wait() {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  }
+};
+
+/// Waits until `dir`'s generations.csv has `rows` generations (false after 120 s).
+bool WaitForGenerations(const fs::path& dir, int rows) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < until) {
+    if (Lines(Read(dir / "generations.csv")) - 1 >= rows) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+/// The pid of rank `rank` of the job tagged `tag`, read from /proc (-1 if none).
+pid_t RankPid(const std::string& tag, int rank) {
+  const std::string want_tag = "PDW_MPI_TEST_TAG=" + tag, want_rank = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank);
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(e.path() / "environ", std::ios::binary);
+    std::string var;
+    bool tagged = false, ranked = false;
+    while (std::getline(in, var, '\0')) {
+      tagged = tagged || var == want_tag;
+      ranked = ranked || var == want_rank;
+    }
+    if (tagged && ranked) return std::stoi(name);
+  }
+  return -1;
+}
+
+TEST(MpiEvolve, ThreadRunsAgreeWithEachOther) {
+  const fs::path w2 = FreshDir("threads_w2");
+  const auto r = RunCommand(Evolve(WriteConfig("tiny.yaml", kTinyRun), w2, 2));
+  ASSERT_EQ(r.code, 0) << r.out;
+  ExpectSameRun(ThreadsReference(), w2);
+}
+
+TEST(MpiEvolve, SameFilesForOneTwoThreeAndFiveRanks) {
+  const fs::path config = WriteConfig("tiny.yaml", kTinyRun);
+  for (int ranks : {1, 2, 3, 5}) {
+    for (int workers : {1, 2}) {
+      if (ranks == 5 && workers == 2) continue;  // 8 threads on 2 cores prove nothing more
+      const fs::path out = FreshDir("ranks" + std::to_string(ranks) + "_w" + std::to_string(workers));
+      const auto r = RunCommand(Mpirun(ranks) + Evolve(config, out, workers));
+      ASSERT_EQ(r.code, 0) << r.out;
+      if (ranks > 1) {
+        // The banner says the job is spread over the ranks (rank 0 alone would be the same files).
+        EXPECT_NE(r.out.find(std::to_string(ranks) + " ranks (" + std::to_string(ranks - 1) + " evaluating, " +
+                             std::to_string((ranks - 1) * workers) + " workers in all)"),
+                  std::string::npos)
+            << r.out;
+      }
+      if (ranks > 1) ExpectEveryRankEvaluated(r.out, ranks, out);
+      ExpectSameRun(ThreadsReference(), out);
+      EXPECT_EQ(CheckpointState(ThreadsReference()), CheckpointState(out));
+    }
+  }
+}
+
+TEST(MpiEvolve, ResumesUnderAnotherRankCountToTheSameFiles) {
+  const fs::path config = WriteConfig("longer.yaml", kLongerRun);
+  const fs::path whole = FreshDir("longer_whole"), split = FreshDir("longer_split");
+  ASSERT_EQ(RunCommand(Evolve(config, whole, 2)).code, 0);
+  // SIGTERM (what Slurm sends at the time limit) to mpirun, which passes it to every rank.
+  Background job(Mpirun(3) + Evolve(config, split, 1), Scratch() / "split.log", "split");
+  ASSERT_TRUE(WaitForGenerations(split, 2));
+  kill(job.pid, SIGTERM);
+  const int code = job.Wait();
+  const std::string log = Read(job.log);
+  EXPECT_NE(code, 0) << log;
+  const int done = Lines(Read(split / "generations.csv")) - 1;
+  ASSERT_LT(done, 12) << "the run finished before the signal; make kLongerRun longer\n" << log;
+  EXPECT_NE(log.find("interrupted; continue with --resume"), std::string::npos) << log;
+  // Resumed on 5 ranks, then (finished) again under 2: the same files as the uninterrupted run.
+  const auto r = RunCommand(Mpirun(5) + Evolve(config, split, 1, /*resume*/ true));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("resuming"), std::string::npos) << r.out;
+  ExpectSameRun(whole, split);
+  const auto again = RunCommand(Mpirun(2) + Evolve(config, split, 1, true));
+  EXPECT_EQ(again.code, 0) << again.out;
+  EXPECT_NE(again.out.find("already complete"), std::string::npos) << again.out;
+  ExpectSameRun(whole, split);
+}
+
+TEST(MpiEvolve, ARankKilledMidRunEndsTheJobNamingItAndTheRunResumes) {
+  const fs::path config = WriteConfig("longer.yaml", kLongerRun);
+  const fs::path whole = FreshDir("kill_whole"), killed = FreshDir("kill_rank");
+  ASSERT_EQ(RunCommand(Evolve(config, whole, 2)).code, 0);
+  Background job(Mpirun(4) + Evolve(config, killed, 1), Scratch() / "kill.log", "kill");
+  ASSERT_TRUE(WaitForGenerations(killed, 2));
+  const pid_t victim = RankPid("kill", 2);
+  ASSERT_GT(victim, 0);
+  kill(victim, SIGKILL);
+  const int code = job.Wait();
+  const std::string log = Read(job.log);
+  EXPECT_NE(code, 0) << log;
+  EXPECT_NE(log.find("rank 2"), std::string::npos) << log;
+  ASSERT_LT(Lines(Read(killed / "generations.csv")) - 1, 12) << log;
+  // Resumed without MPI at all, from the last checkpoint the job left.
+  const auto r = RunCommand(Evolve(config, killed, 2, /*resume*/ true));
+  ASSERT_EQ(r.code, 0) << r.out;
+  ExpectSameRun(whole, killed);
+}
+
+TEST(MpiEvolve, BadInputIsRefusedOnceOnRankZeroBeforeAnyWork) {
+  const fs::path out = FreshDir("refused");
+  // A config that does not exist: one line from rank 0, exit code 2, nothing written.
+  // NOTE: mpirun -q: without it mpirun adds its own paragraph on the non-zero exit code.
+  auto r = RunCommand(Mpirun(3, "-q ") + Evolve(Scratch() / "missing.yaml", out, 1));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_NE(r.out.find("pdw: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("missing.yaml"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+  // An option out of range: refused by the command line parser, once.
+  r = RunCommand(Mpirun(3, "-q ") + Pdw() + " evolve --config x.yaml --out " + out.string() + " --workers 0");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_NE(r.out.find("--workers"), std::string::npos) << r.out;
+  // A run directory that is already there: the refusal is the one line, with no banner before it.
+  // The same without MPI.
+  for (const std::string& launcher : {Mpirun(3, "-q "), std::string()}) {
+    r = RunCommand(launcher + Evolve(WriteConfig("tiny.yaml", kTinyRun), ThreadsReference(), 1));
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_NE(r.out.find("already holds a run"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("pdw evolve:"), std::string::npos) << r.out;
+  }
+}
+
+}  // namespace
