@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <mutex>
 #include <thread>
 #include <type_traits>
@@ -81,6 +82,14 @@ std::vector<Config> DecodeConfigs(const std::vector<char>& msg) {
   return configs;
 }
 
+// NOTE: CPU time of this thread, not wall time: on an oversubscribed node rank 0 is often
+// descheduled, and wall time would count the other ranks' work as its own.
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 [[noreturn]] void AbortJob(const std::string& why) {
   std::fprintf(stderr, "pdw: %s\n", why.c_str());
   std::fflush(stderr);
@@ -121,7 +130,13 @@ std::string MpiBackend::WorkReport() const {
   if (session_.size() == 1) return "";
   std::string s = "evaluations by rank:";
   for (int r = 1; r < session_.size(); ++r) s += (r > 1 ? ", " : " ") + std::to_string(r) + ": " + std::to_string(evaluated_[r]);
-  return s + " (" + std::to_string(batches_) + " batches)";
+  char busy[64];
+  // NOTE: the median, not the mean: on a loaded machine a few batches include the time the whole
+  // VM was descheduled, and the mean would report those.
+  std::vector<float> b = busy_;
+  std::nth_element(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(b.size() / 2), b.end());
+  std::snprintf(busy, sizeof busy, ", rank 0 busy %.1f us a batch", b.empty() ? 0.0 : 1e6 * b[b.size() / 2]);
+  return s + " (" + std::to_string(batches_) + " batches" + busy + ")";
 }
 
 void MpiBackend::SendConfigs(std::span<const Config> configs) {
@@ -129,9 +144,11 @@ void MpiBackend::SendConfigs(std::span<const Config> configs) {
   for (const Config& c : configs) yaml.push_back(ToYaml(c));
   if (yaml == sent_configs_) return;
   const std::string msg = EncodeConfigs(yaml);
+  std::vector<MPI_Request> sends(session_.size() - 1, MPI_REQUEST_NULL);
   for (int r = 1; r < session_.size(); ++r) {
-    MPI_Send(msg.data(), static_cast<int>(msg.size()), MPI_BYTE, r, kConfigs, MPI_COMM_WORLD);
+    MPI_Isend(msg.data(), static_cast<int>(msg.size()), MPI_BYTE, r, kConfigs, MPI_COMM_WORLD, &sends[r - 1]);
   }
+  MPI_Waitall(static_cast<int>(sends.size()), sends.data(), MPI_STATUSES_IGNORE);
   sent_configs_ = std::move(yaml);
 }
 
@@ -145,11 +162,15 @@ bool MpiBackend::EvaluateAll(std::span<const Config> configs, std::span<const Ev
   struct Slot {
     std::size_t first = 0, count = 0;  // the batch in hand: tasks[first, first + count)
     std::vector<Evaluation> buffer;
+    MPI_Request sent = MPI_REQUEST_NULL;  // the batch's own message
     bool busy = false;
   };
   std::vector<Slot> slots(ranks);
   std::vector<MPI_Request> requests(ranks - 1, MPI_REQUEST_NULL);  // requests[r - 1]: rank r's results
+  std::vector<MPI_Request> stops;  // stop messages in flight
   std::size_t next = 0;
+  // NOTE: MPI_Isend, not MPI_Send: OpenMPI's shared-memory MPI_Send of a batch waits until the rank
+  // polls (up to 100 us of rank 0's CPU, spinning); a non-blocking send costs about 2 us.
   auto dispatch = [&](int r) {
     if (next >= tasks.size()) return;
     Slot& s = slots[r];
@@ -161,8 +182,8 @@ bool MpiBackend::EvaluateAll(std::span<const Config> configs, std::span<const Ev
     next += s.count;
     MPI_Irecv(s.buffer.data(), static_cast<int>(s.count * sizeof(Evaluation)), MPI_BYTE, r, kResults,
               MPI_COMM_WORLD, &requests[r - 1]);
-    MPI_Send(tasks.data() + s.first, static_cast<int>(s.count * sizeof(EvaluationTask)), MPI_BYTE, r, kBatch,
-             MPI_COMM_WORLD);
+    MPI_Isend(tasks.data() + s.first, static_cast<int>(s.count * sizeof(EvaluationTask)), MPI_BYTE, r, kBatch,
+              MPI_COMM_WORLD, &s.sent);
   };
   for (int r = 1; r < ranks; ++r) dispatch(r);
 
@@ -175,10 +196,12 @@ bool MpiBackend::EvaluateAll(std::span<const Config> configs, std::span<const Ev
     MPI_Status status;
     MPI_Testany(ranks - 1, requests.data(), &index, &done, &status);
     if (done && index != MPI_UNDEFINED) {
+      const double busy_from = ThreadCpuSeconds();
       const int r = index + 1;
       Slot& s = slots[r];
       int bytes = 0;
       MPI_Get_count(&status, MPI_BYTE, &bytes);
+      MPI_Wait(&s.sent, MPI_STATUS_IGNORE);  // done: the rank answered it
       s.busy = false;
       if (static_cast<std::size_t>(bytes) == s.count * sizeof(Evaluation)) {
         std::copy(s.buffer.begin(), s.buffer.end(), results.begin() + static_cast<std::ptrdiff_t>(s.first));
@@ -189,13 +212,14 @@ bool MpiBackend::EvaluateAll(std::span<const Config> configs, std::span<const Ev
       }
       if (!stopping && !abandoned) dispatch(r);
       poll.Activity();
+      busy_.push_back(static_cast<float>(ThreadCpuSeconds() - busy_from));
       continue;
     }
     if (!stopping && (abandoned || stop.load())) {
       stopping = true;
       deadline = std::chrono::steady_clock::now() + kDrainTimeout;
       for (int r = 1; r < ranks; ++r) {
-        if (slots[r].busy) MPI_Send(nullptr, 0, MPI_BYTE, r, kStop, MPI_COMM_WORLD);
+        if (slots[r].busy) MPI_Isend(nullptr, 0, MPI_BYTE, r, kStop, MPI_COMM_WORLD, &stops.emplace_back());
       }
     }
     if (stopping && std::chrono::steady_clock::now() > deadline) {
@@ -208,6 +232,7 @@ bool MpiBackend::EvaluateAll(std::span<const Config> configs, std::span<const Ev
     }
     poll.Wait();
   }
+  MPI_Waitall(static_cast<int>(stops.size()), stops.data(), MPI_STATUSES_IGNORE);
   return !stopping && !abandoned && !stop.load();
 }
 
@@ -216,12 +241,16 @@ void ServeEvaluations(const MpiSession& session, int workers, const std::atomic<
   MPI_Gather(&workers, 1, MPI_INT, nullptr, 1, MPI_INT, 0, MPI_COMM_WORLD);
   ThreadBackend threads(workers);
   std::vector<Config> configs;
+  std::vector<Evaluation> answer;  // the last batch's results, in flight to rank 0 until `answering` is done
+  MPI_Request answering = MPI_REQUEST_NULL;
   IdlePoll poll;
   while (true) {
     int waiting = 0;
     MPI_Status status;
     MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
     if (!waiting) {
+      int answered = 0;
+      MPI_Test(&answering, &answered, MPI_STATUS_IGNORE);  // lets the answer go out while idle
       poll.Wait();
       continue;
     }
@@ -230,6 +259,9 @@ void ServeEvaluations(const MpiSession& session, int workers, const std::atomic<
     std::vector<char> msg(static_cast<std::size_t>(bytes));
     MPI_Recv(msg.data(), bytes, MPI_BYTE, 0, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     poll.Activity();
+    // Completes at once: rank 0 takes every answer before it sends anything but a stop, and it
+    // keeps polling while it stops.
+    MPI_Wait(&answering, MPI_STATUS_IGNORE);
     if (status.MPI_TAG == kQuit) return;
     if (status.MPI_TAG == kStop) continue;  // it crossed the results of the batch it was meant for
     if (status.MPI_TAG == kConfigs) {
@@ -271,12 +303,10 @@ void ServeEvaluations(const MpiSession& session, int workers, const std::atomic<
     }
     lock.unlock();
     evaluating.join();
-    if (complete) {
-      MPI_Send(results.data(), static_cast<int>(results.size() * sizeof(Evaluation)), MPI_BYTE, 0, kResults,
-               MPI_COMM_WORLD);
-    } else {
-      MPI_Send(nullptr, 0, MPI_BYTE, 0, kResults, MPI_COMM_WORLD);
-    }
+    // Not MPI_Send: it would spin until rank 0 polls (see dispatch in MpiBackend::EvaluateAll).
+    answer = complete ? std::move(results) : std::vector<Evaluation>{};
+    MPI_Isend(answer.data(), static_cast<int>(answer.size() * sizeof(Evaluation)), MPI_BYTE, 0, kResults,
+              MPI_COMM_WORLD, &answering);
     poll.Activity();
   }
 }

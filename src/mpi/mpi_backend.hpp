@@ -28,7 +28,9 @@ class MpiBackend final : public EvaluationBackend {
   bool EvaluateAll(std::span<const Config> configs, std::span<const EvaluationTask> tasks,
                    std::span<Evaluation> results, const std::atomic<bool>& stop) override;
   std::string Describe() const override;
-  /// "evaluations by rank: 1: 40, 2: 36 (19 batches)".
+  /// "evaluations by rank: 1: 40, 2: 36 (19 batches, rank 0 busy 9.1 us a batch)": the last
+  /// figure is the median of rank 0's own CPU time per batch (take back, copy, hand out the next;
+  /// not its idle polling), which bounds how many batches a second one master can hand out.
   std::string WorkReport() const override;
 
  private:
@@ -40,6 +42,7 @@ class MpiBackend final : public EvaluationBackend {
   std::vector<std::string> sent_configs_; ///< what the other ranks hold, as YAML
   std::vector<long long> evaluated_;      ///< evaluations each rank handed back (index: rank)
   long long batches_ = 0;                 ///< batches handed back
+  std::vector<float> busy_;               ///< rank 0's CPU time for each batch taken back and the next handed out (unit: s)
 };
 
 /// Evaluations per batch for a rank with `threads` threads, when `tasks` evaluations go to

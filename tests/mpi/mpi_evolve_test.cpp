@@ -24,6 +24,14 @@ using pdw::testing_support::RunCommand;
 
 namespace {
 
+// NOTE: CI runs as root, and OpenMPI's mpirun refuses root unless both variables say yes. They are
+// set here, for every mpirun this program starts, rather than as a ctest ENVIRONMENT property.
+const bool kRootAllowed = [] {
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  return true;
+}();
+
 // Small enough for seconds a run, large enough that generations overlap several batches per rank:
 // P = 16 with four generations, bodies of up to 2 s of simulated life.
 constexpr const char* kTinyRun =
@@ -112,7 +120,7 @@ int EvaluatedInRun(const fs::path& run) {
 void ExpectEveryRankEvaluated(const std::string& out, int ranks, const fs::path& run) {
   const std::size_t at = out.find("evaluations by rank:");
   ASSERT_NE(at, std::string::npos) << out;
-  std::stringstream line(out.substr(at + 20, out.find('\n', at) - at - 20));
+  std::stringstream line(out.substr(at + 20, out.find(" (", at) - at - 20));
   int sum = 0;
   for (int r = 1; r < ranks; ++r) {
     int rank = 0, count = 0;
