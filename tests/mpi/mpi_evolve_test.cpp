@@ -51,6 +51,12 @@ fs::path Scratch() {
   return d;
 }
 
+/// Removes this program's scratch folder (only it writes there) when all tests are done.
+class RemoveScratch : public ::testing::Environment {
+  void TearDown() override { fs::remove_all(Scratch()); }
+};
+[[maybe_unused]] ::testing::Environment* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
+
 fs::path WriteConfig(const std::string& name, const char* text) {
   const fs::path p = Scratch() / name;
   std::ofstream(p) << text;
@@ -155,6 +161,17 @@ const fs::path& ThreadsReference() {
   return d;
 }
 
+/// The threads-only run of kLongerRun, for the tests that interrupt it.
+const fs::path& LongerReference() {
+  static const fs::path d = [] {
+    const fs::path out = FreshDir("longer_whole");
+    const auto r = RunCommand(Evolve(WriteConfig("longer.yaml", kLongerRun), out, 2));
+    EXPECT_EQ(r.code, 0) << r.out;
+    return out;
+  }();
+  return d;
+}
+
 /// A command started in the background, its output in a file; for the tests that signal it.
 struct Background {
   pid_t pid = -1;
@@ -180,11 +197,13 @@ struct Background {
   }
 };
 
-/// Waits until `dir`'s generations.csv has `rows` generations (false after 120 s).
-bool WaitForGenerations(const fs::path& dir, int rows) {
+/// Waits until `dir`'s generations.csv has `rows` generations (false if `job` ended first, or after
+/// 120 s).
+bool WaitForGenerations(const fs::path& dir, int rows, const Background& job) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (std::chrono::steady_clock::now() < until) {
     if (Lines(Read(dir / "generations.csv")) - 1 >= rows) return true;
+    if (waitpid(job.pid, nullptr, WNOHANG) != 0) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return false;
@@ -239,11 +258,11 @@ TEST(MpiEvolve, SameFilesForOneTwoThreeAndFiveRanks) {
 
 TEST(MpiEvolve, ResumesUnderAnotherRankCountToTheSameFiles) {
   const fs::path config = WriteConfig("longer.yaml", kLongerRun);
-  const fs::path whole = FreshDir("longer_whole"), split = FreshDir("longer_split");
-  ASSERT_EQ(RunCommand(Evolve(config, whole, 2)).code, 0);
+  const fs::path& whole = LongerReference();
+  const fs::path split = FreshDir("longer_split");
   // SIGTERM (what Slurm sends at the time limit) to mpirun, which passes it to every rank.
   Background job(Mpirun(3) + Evolve(config, split, 1), Scratch() / "split.log", "split");
-  ASSERT_TRUE(WaitForGenerations(split, 2));
+  ASSERT_TRUE(WaitForGenerations(split, 2, job)) << Read(job.log);
   kill(job.pid, SIGTERM);
   const int code = job.Wait();
   const std::string log = Read(job.log);
@@ -264,10 +283,10 @@ TEST(MpiEvolve, ResumesUnderAnotherRankCountToTheSameFiles) {
 
 TEST(MpiEvolve, ARankKilledMidRunEndsTheJobNamingItAndTheRunResumes) {
   const fs::path config = WriteConfig("longer.yaml", kLongerRun);
-  const fs::path whole = FreshDir("kill_whole"), killed = FreshDir("kill_rank");
-  ASSERT_EQ(RunCommand(Evolve(config, whole, 2)).code, 0);
+  const fs::path& whole = LongerReference();
+  const fs::path killed = FreshDir("kill_rank");
   Background job(Mpirun(4) + Evolve(config, killed, 1), Scratch() / "kill.log", "kill");
-  ASSERT_TRUE(WaitForGenerations(killed, 2));
+  ASSERT_TRUE(WaitForGenerations(killed, 2, job)) << Read(job.log);
   const pid_t victim = RankPid("kill", 2);
   ASSERT_GT(victim, 0);
   kill(victim, SIGKILL);
@@ -280,6 +299,27 @@ TEST(MpiEvolve, ARankKilledMidRunEndsTheJobNamingItAndTheRunResumes) {
   const auto r = RunCommand(Evolve(config, killed, 2, /*resume*/ true));
   ASSERT_EQ(r.code, 0) << r.out;
   ExpectSameRun(whole, killed);
+}
+
+TEST(SlurmScript, StopsOnTheTimeLimitSignalAndResumesWhenRunAgain) {
+  // scripts/slurm/evolve.sbatch outside Slurm, as docs/cluster.md says it can be tried: the
+  // launcher is mpirun, and SIGTERM to the script is what Slurm's --signal=B:TERM sends it.
+  const fs::path out = FreshDir("slurm_run");
+  const std::string env = "env PDW=" + Pdw() + " PDW_CONFIG=" + WriteConfig("longer.yaml", kLongerRun).string() +
+                          " PDW_OUT=" + out.string() + " PDW_WORKERS=1 PDW_LAUNCH='" + Mpirun(3) + "' ";
+  const std::string script = std::string(PDW_SOURCE_DIR) + "/scripts/slurm/evolve.sbatch";
+  Background job(env + script, Scratch() / "slurm.log", "slurm");
+  ASSERT_TRUE(WaitForGenerations(out, 2, job)) << Read(job.log);
+  kill(job.pid, SIGTERM);
+  EXPECT_NE(job.Wait(), 0);
+  const std::string log = Read(job.log);
+  ASSERT_LT(Lines(Read(out / "generations.csv")) - 1, 12) << log;
+  EXPECT_NE(log.find("interrupted; continue with --resume"), std::string::npos) << log;
+  // The requeued job: the same script, which finds the checkpoint and resumes.
+  const auto r = RunCommand(env + script);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("resuming"), std::string::npos) << r.out;
+  ExpectSameRun(LongerReference(), out);
 }
 
 TEST(MpiEvolve, BadInputIsRefusedOnceOnRankZeroBeforeAnyWork) {

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# One pdw evolution over the ranks of a Slurm job, resumed across time limits (docs/cluster.md).
+#   sbatch --export=ALL,PDW_CONFIG=configs/experiments/paper_p256_g150.yaml,PDW_OUT=runs/paper scripts/slurm/evolve.sbatch
+# Rank 0 searches and writes PDW_OUT; the other ranks evaluate, --cpus-per-task threads each.
+# Five minutes before the time limit Slurm signals this script, which stops pdw cleanly (the run
+# stays resumable) and requeues the job; the requeued job continues from the last checkpoint.
+# Outside Slurm it runs as a plain script: PDW_LAUNCH="mpirun -np 4" scripts/slurm/evolve.sbatch
+#SBATCH --job-name=pdw-evolve
+#SBATCH --ntasks=17
+#SBATCH --cpus-per-task=4
+#SBATCH --time=04:00:00
+#SBATCH --signal=B:TERM@300
+#SBATCH --requeue
+#SBATCH --open-mode=append
+#SBATCH --output=pdw-evolve-%x-%j.log
+set -uo pipefail
+
+config=${PDW_CONFIG:?set PDW_CONFIG to the config file}
+out=${PDW_OUT:?set PDW_OUT to the run directory}
+pdw=${PDW:-build/pdw}
+read -r -a launch <<<"${PDW_LAUNCH:-srun}"   # srun, or e.g. "mpirun -np 17"
+workers=${PDW_WORKERS:-${SLURM_CPUS_PER_TASK:-1}}
+
+resume=()
+[[ -f "$out/checkpoint.json" ]] && resume=(--resume)
+"${launch[@]}" "$pdw" evolve --config "$config" --out "$out" --workers "$workers" "${resume[@]}" &
+job=$!
+# Slurm's warning signal reaches this shell only; pass it on to the launcher, which passes it to
+# every rank. pdw stops between two steps and keeps its last checkpoint.
+trap 'kill -TERM "$job" 2>/dev/null' TERM INT
+wait "$job"
+code=$?
+while kill -0 "$job" 2>/dev/null; do  # `wait` returns early when the trap runs
+  wait "$job"
+  code=$?
+done
+
+if [[ $code -ne 0 && $code -ne 2 && -f "$out/checkpoint.json" && -n "${SLURM_JOB_ID:-}" ]] && grep -q '"finished":false' "$out/checkpoint.json"; then
+  echo "evolve.sbatch: $out is not finished (exit $code); requeueing job $SLURM_JOB_ID to resume it"
+  scontrol requeue "$SLURM_JOB_ID"
+fi
+exit "$code"
