@@ -33,6 +33,7 @@ add_executable(pdw
   cli/main.cpp
   cli/simulate_command.cpp
   cli/evolve_command.cpp
+  cli/evaluation_backend.cpp
   cli/render_command.cpp
   cli/report_command.cpp
 )

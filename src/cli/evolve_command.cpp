@@ -5,18 +5,13 @@
 
 #include <csignal>
 #include <cstdio>
-#include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/evaluation_backend.hpp"
 #include "core/config.hpp"
 #include "core/input_error.hpp"
 #include "evo/evaluator.hpp"
 #include "evo/evolution.hpp"
-#include "mpi/launcher.hpp"
-#ifdef PDW_WITH_MPI
-#include "mpi/mpi_backend.hpp"
-#include "mpi/mpi_session.hpp"
-#endif
 
 namespace pdw::cli {
 namespace {
@@ -91,29 +86,8 @@ int RunEvolution(const EvolveArgs& args, EvaluationBackend& backend) {
 int RunCommand(const EvolveArgs& args) {
   std::signal(SIGINT, OnInterrupt);
   std::signal(SIGTERM, OnInterrupt);
-  const LaunchInfo launch = LauncherEnvironment();
-  if (IsParallelLaunch(launch)) {
-#ifdef PDW_WITH_MPI
-    MpiSession session;
-    const int workers = args.workers > 0 ? args.workers : session.DefaultWorkers();  // collective
-    if (session.rank() != 0) {
-      ServeEvaluations(session, workers, g_stop);
-      return 0;
-    }
-    // NOTE: made before the config is read: its destructor releases the other ranks, also when
-    // rank 0 refuses bad input, which every rank then leaves with rank 0's one line and exit code.
-    MpiBackend backend(session, workers);
-    return RunEvolution(args, backend);
-#else
-    // Every rank would run its own evolution into the same folder.
-    if (launch.rank != 0) return 2;
-    throw InputError("evolve: launched as " + std::to_string(launch.size) +
-                     " ranks, but this pdw was built without MPI (install libopenmpi-dev and rebuild)");
-#endif
-  }
-  ThreadBackend threads(args.workers > 0 ? args.workers
-                                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  return RunEvolution(args, threads);
+  return RunWithEvaluationBackend(args.workers, g_stop,
+                                  [&](EvaluationBackend& backend) { return RunEvolution(args, backend); });
 }
 
 }  // namespace

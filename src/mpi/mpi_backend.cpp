@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <ctime>
 #include <mutex>
 #include <thread>
@@ -37,22 +38,20 @@ static_assert(std::is_trivially_copyable_v<Evaluation>);
 constexpr auto kDrainTimeout = std::chrono::seconds(10);
 
 /// Waits between polls of MPI without holding a core: OpenMPI's blocking calls spin, which would
-/// take a core from the evaluation threads on the same node. Right after a message it only yields
-/// (answers within microseconds); once idle for a millisecond it sleeps 100 us at a time.
+/// take a core from the evaluation threads on the same node. The sleep doubles from 20 us after a
+/// message up to 250 us, so an answer that comes at once is taken at once, and a rank waiting
+/// through a long batch wakes 4,000 times a second (about 1% of a core).
 class IdlePoll {
  public:
-  void Activity() { last_ = Clock::now(); }
+  void Activity() { sleep_ = kFirst; }
   void Wait() {
-    if (Clock::now() - last_ < std::chrono::milliseconds(1)) {
-      std::this_thread::yield();
-    } else {
-      std::this_thread::sleep_for(std::chrono::microseconds(100));
-    }
+    std::this_thread::sleep_for(sleep_);
+    sleep_ = std::min(2 * sleep_, kLongest);
   }
 
  private:
-  using Clock = std::chrono::steady_clock;
-  Clock::time_point last_ = Clock::now();
+  static constexpr std::chrono::microseconds kFirst{20}, kLongest{250};
+  std::chrono::microseconds sleep_ = kFirst;
 };
 
 std::string EncodeConfigs(const std::vector<std::string>& yaml) {
@@ -265,7 +264,11 @@ void ServeEvaluations(const MpiSession& session, int workers, const std::atomic<
     if (status.MPI_TAG == kQuit) return;
     if (status.MPI_TAG == kStop) continue;  // it crossed the results of the batch it was meant for
     if (status.MPI_TAG == kConfigs) {
-      configs = DecodeConfigs(msg);
+      try {
+        configs = DecodeConfigs(msg);
+      } catch (const std::exception& e) {  // a bug: rank 0 sends only configs it wrote itself
+        AbortJob("rank " + std::to_string(session.rank()) + " cannot read the config from rank 0: " + e.what());
+      }
       continue;
     }
     assert(status.MPI_TAG == kBatch);
@@ -292,7 +295,9 @@ void ServeEvaluations(const MpiSession& session, int workers, const std::atomic<
       cv.notify_one();
     });
     std::unique_lock lock(m);
-    while (!cv.wait_for(lock, std::chrono::microseconds(200), [&] { return finished; })) {
+    // NOTE: 5 ms: the stop needs answering within a fraction of a second, not faster; the batch's
+    // end wakes this thread at once.
+    while (!cv.wait_for(lock, std::chrono::milliseconds(5), [&] { return finished; })) {
       if (stop.load()) batch_stop = true;
       int stop_sent = 0;
       MPI_Iprobe(0, kStop, MPI_COMM_WORLD, &stop_sent, MPI_STATUS_IGNORE);
