@@ -47,7 +47,7 @@ class MpiBackend final : public EvaluationBackend {
 
 /// Evaluations per batch for a rank with `threads` threads, when `tasks` evaluations go to
 /// `ranks` evaluating ranks: about four batches per rank, so that a rank that drew the slow bodies
-/// gets fewer batches, but at least one evaluation per thread and at most eight.
+/// gets fewer batches, but at least one evaluation per thread and at most eight per thread.
 int BatchSize(int tasks, int ranks, int threads);
 
 /// The loop of every rank but 0: evaluates the batches rank 0 sends on `workers` threads (>= 1) and
