@@ -4,7 +4,12 @@ option(PDW_MPI "Build the MPI evaluation backend when an MPI library is found" O
 
 add_library(pdw_mpi launcher.cpp)
 add_library(pdw::mpi ALIAS pdw_mpi)
-target_link_libraries(pdw_mpi PUBLIC pdw::core PRIVATE pdw_options)
+# NOTE: the evaluation seam lives in pdw::evo once the per-layer library split is in; pdw::core before.
+if(TARGET pdw::evo)
+  target_link_libraries(pdw_mpi PUBLIC pdw::evo PRIVATE pdw_options)
+else()
+  target_link_libraries(pdw_mpi PUBLIC pdw::core PRIVATE pdw_options)
+endif()
 
 if(PDW_MPI)
   # NOTE: MPI's C API from C++ (the project enables no C compiler); the C++ bindings are skipped:
