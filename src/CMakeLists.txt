@@ -51,3 +51,5 @@ add_library(pdw_evo
 )
 add_library(pdw::evo ALIAS pdw_evo)
 target_link_libraries(pdw_evo PUBLIC pdw::sim Threads::Threads PRIVATE pdw_options)
+
+add_subdirectory(mpi)  # pdw::mpi: the launcher's environment and, when MPI is found, the MPI backend

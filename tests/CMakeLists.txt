@@ -26,6 +26,7 @@ add_executable(core_tests
   evo/operators_test.cpp
   evo/evolution_test.cpp
   evo/determinism_test.cpp
+  evo/evaluator_test.cpp
 )
 target_link_libraries(core_tests PRIVATE pdw::evo GTest::gtest pdw_options)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -39,3 +40,6 @@ endif()
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${_core_test_env}")
 add_subdirectory(reports)
 add_subdirectory(render)  # render_tests (tests/render/)
+if(PDW_HAVE_MPI)
+  add_subdirectory(mpi)  # mpi_tests (tests/mpi/): pdw evolve under mpirun
+endif()

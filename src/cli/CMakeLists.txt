@@ -4,9 +4,10 @@ add_executable(pdw
   main.cpp
   simulate_command.cpp
   evolve_command.cpp
+  evaluation_backend.cpp
   render_command.cpp
   report_command.cpp
 )
 target_include_directories(pdw PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(pdw PRIVATE pdw::evo pdw::render pdw::reports CLI11::CLI11 pdw_options)
+target_link_libraries(pdw PRIVATE pdw::evo pdw::mpi pdw::render pdw::reports CLI11::CLI11 pdw_options)
 set_target_properties(pdw PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,24 +1,32 @@
-// pdw evolve: the paper's genetic algorithm, on every core, resumable.
+// pdw evolve: the paper's genetic algorithm, on every core, resumable; under mpirun or srun, on
+// every rank of the job (rank 0 searches and writes the run, the others evaluate).
 
 #include <unistd.h>
 
 #include <csignal>
 #include <cstdio>
 #include <limits>
-#include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/evaluation_backend.hpp"
 #include "cli/numeric_option.hpp"
 #include "core/config.hpp"
 #include "core/input_error.hpp"
+#include "evo/evaluator.hpp"
 #include "evo/evolution.hpp"
-#include "evo/population.hpp"
 
 namespace pdw::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
 extern "C" void OnInterrupt(int) { g_stop.store(true); }
+
+struct EvolveArgs {
+  std::string config, out;
+  int workers = 0;  // 0: the default (all cores, shared among the ranks on a node)
+  std::uint64_t seed = 0;
+  bool seed_given = false, resume = false;
+};
 
 void PrintProgress(const GenerationReport& r, bool terminal) {
   const double rate = r.wall_time > 0 ? r.counts.evaluated / r.wall_time : 0.0;
@@ -44,53 +52,62 @@ void PrintProgress(const GenerationReport& r, bool terminal) {
   std::fflush(stderr);
 }
 
+/// The search itself (rank 0, or the only process): reads the config, runs, reports. Bad input
+/// throws InputError before the banner, so a refusal is one line.
+int RunEvolution(const EvolveArgs& args, EvaluationBackend& backend) {
+  Config config = LoadConfig(args.config);
+  if (args.seed_given) config.evolution.seed = args.seed;
+  EvolveOptions o;
+  o.out_dir = args.out;
+  o.resume = args.resume;
+  const bool terminal = ::isatty(STDERR_FILENO);
+  EvolveHooks hooks;
+  hooks.on_generation = [terminal](const GenerationReport& g) { PrintProgress(g, terminal); };
+  hooks.on_start = [&] {
+    std::fprintf(stderr, "pdw evolve: %s -> %s, P=%d, G=%d, seed %llu, %s%s\n", args.config.c_str(),
+                 o.out_dir.c_str(), config.evolution.population, config.evolution.generations,
+                 static_cast<unsigned long long>(config.evolution.seed), backend.Describe().c_str(),
+                 o.resume ? ", resuming" : "");
+  };
+  const EvolveOutcome r = Evolve(config, o, backend, g_stop, hooks);
+  if (r.already_finished) {
+    std::fprintf(stderr, "pdw evolve: the run is already complete (%s)\n", r.stop_reason.c_str());
+    return 0;
+  }
+  if (r.interrupted) {
+    std::fprintf(stderr, "\npdw evolve: interrupted; continue with --resume\n");
+    return 130;
+  }
+  std::fprintf(stderr, "pdw evolve: done (%s); champion fitness %.6g, %d steps\n", r.stop_reason.c_str(),
+               r.state.champion ? r.state.champion->result.fitness : 0.0,
+               r.state.champion ? r.state.champion->result.steps : 0);
+  if (const std::string w = backend.WorkReport(); !w.empty()) std::fprintf(stderr, "pdw evolve: %s\n", w.c_str());
+  return 0;
+}
+
+int RunCommand(const EvolveArgs& args) {
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+  return RunWithEvaluationBackend(args.workers, g_stop,
+                                  [&](EvaluationBackend& backend) { return RunEvolution(args, backend); });
+}
+
 }  // namespace
 
 void AddEvolveCommand(CLI::App& app, Action& action) {
-  struct Options {
-    std::string config, out;
-    int workers = 0;
-    std::uint64_t seed = 0;
-    bool seed_given = false, resume = false;
-  };
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<EvolveArgs>();
   CLI::App* cmd = app.add_subcommand("evolve", "Evolve bodies with the paper's genetic algorithm");
   cmd->add_option("--config", opt->config, "Config file (YAML), e.g. configs/quick.yaml")->required();
   cmd->add_option("--out", opt->out, "Run directory to write (docs/run_directory.md)")->required();
-  AddNumericOption(cmd, "--workers", opt->workers, "Simulation threads (default: all cores)", 1, 4096);
+  AddNumericOption(cmd, "--workers", opt->workers,
+                   "Simulation threads (per rank under mpirun/srun; default: all cores, shared by the ranks on a node)",
+                   1, 4096);
   auto* seed = AddNumericOption(cmd, "--seed", opt->seed, "Run seed (overrides evolution.seed)", std::uint64_t{0},
                                 std::numeric_limits<std::uint64_t>::max());
   cmd->add_flag("--resume", opt->resume, "Continue the run in --out from its last checkpoint");
   cmd->callback([opt, seed, &action] {
     opt->seed_given = seed->count() > 0;
-    action = [opt] {
-      Config config = LoadConfig(opt->config);
-      if (opt->seed_given) config.evolution.seed = opt->seed;
-      ValidateForGa(config);  // a refusal is one line: before the banner
-      EvolveOptions o;
-      o.out_dir = opt->out;
-      o.resume = opt->resume;
-      o.workers = opt->workers > 0 ? opt->workers : std::max(1u, std::thread::hardware_concurrency());
-      std::signal(SIGINT, OnInterrupt);
-      std::signal(SIGTERM, OnInterrupt);
-      const bool terminal = ::isatty(STDERR_FILENO);
-      std::fprintf(stderr, "pdw evolve: %s -> %s, P=%d, G=%d, seed %llu, %d workers%s\n", opt->config.c_str(),
-                   o.out_dir.c_str(), config.evolution.population, config.evolution.generations,
-                   static_cast<unsigned long long>(config.evolution.seed), o.workers, o.resume ? ", resuming" : "");
-      const EvolveOutcome r = Evolve(config, o, g_stop, [terminal](const GenerationReport& g) { PrintProgress(g, terminal); });
-      if (r.already_finished) {
-        std::fprintf(stderr, "pdw evolve: the run is already complete (%s)\n", r.stop_reason.c_str());
-        return 0;
-      }
-      if (r.interrupted) {
-        std::fprintf(stderr, "\npdw evolve: interrupted; continue with --resume\n");
-        return 130;
-      }
-      std::fprintf(stderr, "pdw evolve: done (%s); champion fitness %.6g, %d steps\n", r.stop_reason.c_str(),
-                   r.state.champion ? r.state.champion->result.fitness : 0.0,
-                   r.state.champion ? r.state.champion->result.steps : 0);
-      return 0;
-    };
+    action = [opt] { return RunCommand(*opt); };
   });
 }
 
