@@ -9,6 +9,7 @@ add_library(pdw_core
   sim/springs.cpp
   sim/step_counter.cpp
   sim/limit_cycle.cpp
+  sim/gait.cpp
   sim/foot_sensor.cpp
   sim/evaluation.cpp
   sim/body_model.cpp

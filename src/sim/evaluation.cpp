@@ -54,6 +54,7 @@ nlohmann::json ToJson(const Evaluation& e) {
       {"energy", {{"initial", e.energy.initial}, {"final", e.energy.final}, {"max_rise", e.energy.max_rise}}},
       {"engine_messages", e.engine_messages},
       {"limit_cycle", ToJson(e.limit_cycle)},
+      {"gait", ToJson(e.gait)},
   };
 }
 
@@ -86,6 +87,10 @@ Evaluation EvaluationFromJson(const nlohmann::json& j) {
   e.energy.max_rise = j.at("energy").at("max_rise").get<double>();
   e.engine_messages = j.value("engine_messages", 0);
   if (j.contains("limit_cycle")) e.limit_cycle = LimitCycleFromJson(j.at("limit_cycle"));
+  if (j.contains("gait")) {
+    e.gait = GaitSummaryFromJson(j.at("gait"));
+    e.gait.distance = e.distance;
+  }
   return e;
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "core/config.hpp"
+#include "sim/gait.hpp"
 #include "sim/limit_cycle.hpp"
 
 namespace pdw {
@@ -28,6 +29,9 @@ std::string_view ToString(DeathReason r);
 constexpr bool IsNumericalFailure(DeathReason r) {
   return r == DeathReason::kNonFinite || r == DeathReason::kExploded;
 }
+/// True when the life ended by a fall rule or a numerical failure: every reason but the timer and
+/// a stall (what GaitRecorder::Summary calls `fell`).
+constexpr bool IsFall(DeathReason r) { return r != DeathReason::kTimeout && r != DeathReason::kStalled; }
 
 struct EnergyBudget {
   double initial = 0;   ///< total mechanical energy at t = 0 (unit: J)
@@ -48,6 +52,7 @@ struct Evaluation {
   EnergyBudget energy;
   int engine_messages = 0;   ///< ODE warnings/messages raised during the run (should be 0)
   LimitCycle limit_cycle;    ///< the Poincaré section at foot A's touchdowns (sim/limit_cycle.hpp)
+  GaitSummary gait;          ///< gait descriptors, class and the steps that belong to it (sim/gait.hpp)
 };
 
 /// Eq. (1): d (S + eps) (1/avg_hip) ln(1 + 1/avg_roll) ln(1 + t), and for "running" eq. (1) times
@@ -68,6 +73,7 @@ nlohmann::json ToJson(const Evaluation& e);
 
 namespace pdw {
 /// Inverse of ToJson (for checkpoints); throws nlohmann::json::exception on a malformed object.
+/// An object without "gait" (written before gait analysis) reads as a default GaitSummary.
 Evaluation EvaluationFromJson(const nlohmann::json& j);
 /// Parses a death reason name; nullopt when unknown.
 std::optional<DeathReason> ParseDeathReason(std::string_view name);

@@ -98,7 +98,7 @@ struct Simulation::Ode {
 };
 
 Simulation::Simulation(const WalkerSpec& spec, const SimulationDef& def)
-    : spec_(spec), def_(def), ode_(std::make_unique<Ode>()) {
+    : spec_(spec), def_(def), ode_(std::make_unique<Ode>()), gait_(GaitBodyOf(spec)) {
   EnsureOdeForThisThread();
   messages_at_start_ = OdeMessageCount();
   Build();
@@ -270,6 +270,8 @@ void Simulation::Build() {
   ReadSnapshot(false);
   for (int f = 0; f < 2; ++f) snapshot_.feet[f].down = o.touch[f].down();
   initial_energy_ = last_energy_ = snapshot_.energy.Total();
+  // gait: the start of the life (the lead wires the recorder among the observers).
+  gait_.Add(snapshot_);
 }
 
 void Simulation::Collide() {
@@ -354,6 +356,8 @@ bool Simulation::Step() {
   last_energy_ = e;
   if (airborne) flight_time_ += spec_.time_step;
   Sense();
+  // gait: every completed step, the last one (where a fall rule fired) included. Reads only.
+  gait_.Add(snapshot_);
   if (!alive_) return false;
   if (time_ >= def_.max_time - 0.5 * spec_.time_step) Die(DeathReason::kTimeout);
   return alive_;
@@ -545,6 +549,8 @@ Evaluation Simulation::Result(const FitnessDef& fitness) const {
   r.energy = {initial_energy_, last_energy_, max_rise_};
   r.engine_messages = OdeMessageCount() - messages_at_start_;
   r.limit_cycle = AnalyzeLimitCycle(section_, def_.limit_cycle_tolerance);
+  // gait: descriptors and class; a body still alive has not fallen (yet).
+  r.gait = gait_.Summary(!alive_ && IsFall(death_));
   r.fitness = Fitness(r, fitness);
   return r;
 }

@@ -15,6 +15,7 @@
 #include "core/config.hpp"
 #include "sim/body_model.hpp"
 #include "sim/evaluation.hpp"
+#include "sim/gait.hpp"
 #include "sim/snapshot.hpp"
 #include "sim/step_counter.hpp"
 #include "sim/walker_spec.hpp"
@@ -86,6 +87,7 @@ class Simulation {
   StepSnapshot snapshot_;
   std::vector<Eigen::Vector3d> contact_points_;
   std::vector<SectionState> section_;  // the walker at each touchdown of foot A
+  GaitRecorder gait_;                  // fed snapshot_ after every step (sim/gait.hpp)
 
   // Accumulated metrics.
   double torso_x0_ = 0.0;
