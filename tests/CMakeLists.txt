@@ -10,6 +10,7 @@ add_executable(core_tests
   core/genome_test.cpp
   sim/step_counter_test.cpp
   sim/limit_cycle_test.cpp
+  sim/gait_test.cpp
   sim/foot_sensor_test.cpp
   sim/springs_test.cpp
   sim/rimless_wheel_test.cpp
