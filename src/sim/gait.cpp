@@ -205,17 +205,26 @@ void Classify(GaitSummary& g, std::span<const Stride> strides, bool fell, const 
   }
   const double duty_max = std::max(g.duty_factor[0], g.duty_factor[1]);
   const double duty_min = std::min(g.duty_factor[0], g.duty_factor[1]);
-  if (running >= c.run_flight_strides * n && duty_max < 0.5) {
+  const bool run_duty = duty_max < 0.5;   // Alexander: running beta < 0.5
+  const bool walk_duty = duty_min >= 0.5; // walking beta > 0.5 (0.5 itself allowed, a limit case)
+  if (running >= c.run_flight_strides * n && run_duty) {
     g.gait = GaitClass::kRun;
-  } else if (2 * walking >= n && duty_min >= 0.5) {
+    g.class_steps = running;
+  } else if (2 * walking >= n && walk_duty) {
     g.gait = GaitClass::kWalk;
+    g.class_steps = walking;
   } else {
-    // NOTE: an irregular alternating gait (a mix of walking and running strides, a limp with one
-    // duty factor on each side of 0.5) goes to the nearer of the two, and class_steps counts only
-    // the strides that fit that class, so it is credited less than a clean gait.
+    // NOTE: an irregular alternating gait (walking and running strides mixed, a limp with a duty
+    // factor on the wrong side of 0.5) goes to the nearer of the two, but class_steps counts only
+    // the strides of that kind, and none when the duty factors contradict the class: an irregular
+    // gait is credited less than a clean one, and never as much.
     g.gait = running > walking ? GaitClass::kRun : GaitClass::kWalk;
+    if (g.gait == GaitClass::kRun) {
+      g.class_steps = run_duty ? running : 0;
+    } else {
+      g.class_steps = walk_duty ? walking : 0;
+    }
   }
-  g.class_steps = g.gait == GaitClass::kRun ? running : walking;
 }
 
 namespace {

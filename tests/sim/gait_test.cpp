@@ -300,6 +300,62 @@ TEST(GaitClass, NoSnapshotsAfterTheStartIsAStandOrAFall) {
   EXPECT_EQ(r.Summary(true).gait, GaitClass::kFall);
 }
 
+TEST(GaitClass, SupportHandedOverWithoutOverlapEarnsNoWalkingSteps) {
+  // Each foot on the incline exactly half of every stride, the other landing as it lifts: no
+  // double support, no flight. Walking has double support (docs/gaits.md), so none of these
+  // strides is a walking stride.
+  Pattern p = Walking();
+  p.duty = {0.5, 0.5};
+  const GaitSummary g = Summarise(p);
+  EXPECT_LT(g.double_support_fraction, 0.01);
+  EXPECT_LT(g.flight_fraction, 0.01);
+  EXPECT_EQ(g.gait, GaitClass::kWalk);  // the nearer of walk and run on a tie
+  EXPECT_EQ(g.class_steps, 0);
+}
+
+TEST(GaitClass, ARunWithAFootDownHalfTheTimeIsNoCleanRun) {
+  // Flight and no double support in every stride, but the left foot is down 60% of the time.
+  Pattern p = Walking();
+  p.duty = {0.6, 0.25};
+  p.onset = {0.0, 0.65};
+  const GaitSummary g = Summarise(p);
+  EXPECT_NEAR(g.flight_strides, 1.0, 1e-12);
+  EXPECT_EQ(g.gait, GaitClass::kRun);  // its strides are running strides
+  EXPECT_EQ(g.class_steps, 0);         // but duty factors below 0.5 are part of a run
+}
+
+TEST(GaitClass, AWalkWithAFootDownLessThanHalfTheTimeIsNoCleanWalk) {
+  // Double support and no flight in every stride, but the right foot is down only 45% of the time.
+  Pattern p = Walking();
+  p.duty = {0.6, 0.45};
+  p.onset = {0.95, 0.5};
+  const GaitSummary g = Summarise(p);
+  EXPECT_GT(g.double_support_fraction, 0.04);
+  EXPECT_LT(g.flight_fraction, 0.01);
+  EXPECT_EQ(g.gait, GaitClass::kWalk);
+  EXPECT_EQ(g.class_steps, 0);
+  p.duty = {0.6, 0.5};  // both at least 0.5: a clean walk
+  p.onset = {0.95, 0.5};
+  const GaitSummary clean = Summarise(p);
+  EXPECT_EQ(clean.gait, GaitClass::kWalk);
+  EXPECT_EQ(clean.class_steps, clean.strides);
+}
+
+TEST(GaitClass, TheReferenceFootIsTheOneWithMoreStridesNotTheFirstDown) {
+  // The left foot touches once at the start; from then on the right foot hops alone.
+  Pattern p = Running();
+  p.steps = {false, true};
+  GaitRecorder r({1.0, 0.1});
+  for (long long i = 0; i <= 10000; ++i) {
+    StepSnapshot s = SnapshotAt(p, i * kDt);
+    if (i >= 50 && i < 150) s.feet[0].in_contact = s.feet[0].down = true;
+    r.Add(s);
+  }
+  const GaitSummary g = r.Summary(false);
+  EXPECT_EQ(g.gait, GaitClass::kHop);
+  EXPECT_GT(g.strides, 5);
+}
+
 // --- Names, table and JSON -------------------------------------------------------------------
 
 TEST(GaitClass, NamesRoundTrip) {
