@@ -356,6 +356,23 @@ TEST(GaitClass, TheReferenceFootIsTheOneWithMoreStridesNotTheFirstDown) {
   EXPECT_GT(g.strides, 5);
 }
 
+TEST(GaitClass, ContactChatterIsNeitherFlightNorDoubleSupport) {
+  // A walk whose stance foot bounces off the incline for 3 ms once a stride (0.3% of it): the soft
+  // contact model's chatter, not a flight phase.
+  Pattern p = Walking();
+  GaitRecorder r({1.0, 0.1});
+  for (long long i = 0; i <= 10000; ++i) {
+    StepSnapshot s = SnapshotAt(p, i * kDt);
+    if (i % 1000 >= 300 && i % 1000 < 303) s.feet[0].in_contact = false;  // left alone in stance then
+    r.Add(s);
+  }
+  const GaitSummary g = r.Summary(false);
+  EXPECT_GT(g.flight_fraction, 0.002);  // the bounces are there
+  EXPECT_EQ(g.flight_strides, 0.0);     // but no stride has a flight phase
+  EXPECT_EQ(g.gait, GaitClass::kWalk);
+  EXPECT_EQ(g.class_steps, g.strides);
+}
+
 // --- Names, table and JSON -------------------------------------------------------------------
 
 TEST(GaitClass, NamesRoundTrip) {
