@@ -73,7 +73,8 @@ nlohmann::json ToJson(const Evaluation& e);
 
 namespace pdw {
 /// Inverse of ToJson (for checkpoints); throws nlohmann::json::exception on a malformed object.
-/// An object without "gait" (written before gait analysis) reads as a default GaitSummary.
+/// An object without "gait" (written before gait analysis) reads as a default GaitSummary (class
+/// `fall`, every descriptor 0).
 Evaluation EvaluationFromJson(const nlohmann::json& j);
 /// Parses a death reason name; nullopt when unknown.
 std::optional<DeathReason> ParseDeathReason(std::string_view name);
