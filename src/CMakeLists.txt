@@ -21,6 +21,7 @@ add_library(pdw_model
   sim/body_model.cpp
   sim/evaluation.cpp
   sim/limit_cycle.cpp
+  sim/gait.cpp
   sim/trajectory.cpp
 )
 add_library(pdw::model ALIAS pdw_model)

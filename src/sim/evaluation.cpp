@@ -60,6 +60,7 @@ nlohmann::json ToJson(const Evaluation& e) {
       {"engine_messages", e.engine_messages},
       {"contacts_dropped", e.contacts_dropped},
       {"limit_cycle", ToJson(e.limit_cycle)},
+      {"gait", ToJson(e.gait)},
   };
 }
 
@@ -93,6 +94,10 @@ Evaluation EvaluationFromJson(const nlohmann::json& j) {
   e.engine_messages = j.value("engine_messages", 0);
   e.contacts_dropped = j.value("contacts_dropped", 0);
   if (j.contains("limit_cycle")) e.limit_cycle = LimitCycleFromJson(j.at("limit_cycle"));
+  if (j.contains("gait")) {
+    e.gait = GaitSummaryFromJson(j.at("gait"));
+    e.gait.distance = e.distance;
+  }
   return e;
 }
 

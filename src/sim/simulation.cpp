@@ -39,6 +39,8 @@ Simulation::Simulation(const WalkerSpec& spec, const SimulationDef& def) : spec_
                                state_.snapshot);
   for (int f = 0; f < 2; ++f) state_.snapshot.feet[f].down = state_.snapshot.feet[f].height <= def_.lift_clearance;
   state_.metrics = MetricsAccumulator(state_.snapshot);
+  state_.gait = GaitRecorder(GaitBodyOf(spec_));
+  state_.gait.Add(state_.snapshot);  // the start of the life
 }
 
 bool Simulation::Step() {
@@ -120,6 +122,7 @@ void Simulation::Sense() {
       state_.section.push_back(SectionOf(s, spec_.LegLength(), spec_.gravity));
     }
   }
+  state_.gait.Add(s);  // every completed step, the last one (where a fall rule fires below) included
 
   if (std::max(s.feet[0].height, s.feet[1].height) > s.torso.position.z()) {
     Die(DeathReason::kLegAboveTorso);
@@ -152,6 +155,8 @@ Evaluation Simulation::Result(const FitnessDef& fitness) const {
   r.engine_messages = OdeMessageCount() - messages_at_start_;
   r.contacts_dropped = state_.contacts_dropped;
   r.limit_cycle = AnalyzeLimitCycle(state_.section, def_.limit_cycle_tolerance);
+  // A body still alive has not fallen (yet).
+  r.gait = state_.gait.Summary(!state_.alive && IsFall(state_.death));
   r.fitness = Fitness(r, fitness);
   return r;
 }

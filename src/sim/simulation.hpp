@@ -17,6 +17,7 @@
 #include "sim/body_model.hpp"
 #include "sim/evaluation.hpp"
 #include "sim/foot_sensor.hpp"
+#include "sim/gait.hpp"
 #include "sim/limit_cycle.hpp"
 #include "sim/metrics.hpp"
 #include "sim/ode_walker.hpp"
@@ -38,6 +39,7 @@ struct SimState {
   MetricsAccumulator metrics;
   std::vector<SectionState> section;  ///< the walker at each touchdown of foot A
   StepSnapshot snapshot;
+  GaitRecorder gait;         ///< fed the snapshot after every step (sim/gait.hpp)
   int contacts_dropped = 0;
 };
 

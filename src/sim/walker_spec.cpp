@@ -21,6 +21,8 @@ double WalkerSpec::TotalMass() const {
   return torso_mass + 2.0 * (upper.mass + lower.mass + arm.mass + (feet ? foot_mass : 0.0));
 }
 
+GaitBody GaitBodyOf(const WalkerSpec& spec) { return {spec.LegLength(), spec.feet ? spec.foot_radius : 0.0}; }
+
 WalkerSpec MakeWalkerSpec(const Genome& g, const Config& c) {
   WalkerSpec s;
   s.slope = ToSi(Gene::slope, g[Gene::slope]);

@@ -9,6 +9,7 @@
 
 #include "core/config.hpp"
 #include "core/genome.hpp"
+#include "sim/gait.hpp"
 
 namespace pdw {
 
@@ -63,6 +64,9 @@ struct WalkerSpec {
   /// Total mass (unit: kg).
   double TotalMass() const;
 };
+
+/// What the gait recorder needs of the body: its leg length and foot radius (0 when the body has no feet).
+GaitBody GaitBodyOf(const WalkerSpec& spec);
 
 /// Converts Table I units to SI once. The genome must already be valid for `config`.
 WalkerSpec MakeWalkerSpec(const Genome& genome, const Config& config);
