@@ -3,6 +3,7 @@
 add_library(pdw_reports
   run_data.cpp
   figure_data.cpp
+  escape.cpp
   figures.cpp
   process.cpp
   report.cpp

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "reports/escape.hpp"
 #include "reports/process.hpp"
 #include "util/atomic_file.hpp"
 
@@ -23,18 +24,15 @@ std::string Num(double x) {
   return buf;
 }
 
-/// A string inside gnuplot single quotes (where only '' needs escaping).
-std::string Quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
+/// A string inside gnuplot single quotes. GnuplotText leaves no quote, backquote, backslash or line
+/// break to escape, so the literal cannot end early.
+std::string Quoted(const std::string& s) { return "'" + GnuplotText(s) + "'"; }
 
 /// The lines every script starts and ends with. The terminals are noenhanced so that run names with
 /// underscores print as written; the PNG goes through cairo, the SVG is the same plot replotted.
 std::string Prologue(const std::string& stem, const std::string& what, int width = 900, int height = 520) {
   std::ostringstream s;
-  s << "# " << what << "\n"
+  s << "# " << GnuplotText(what) << "\n"
     << "# Written by pdw report. Restyle freely, then run `gnuplot " << stem << ".gp` in this folder.\n"
     << "reset\n"
     << "set datafile separator ','\n"

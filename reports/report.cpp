@@ -10,6 +10,7 @@
 #include "core/genes.hpp"
 #include "core/input_error.hpp"
 #include "reports/figure_data.hpp"
+#include "reports/escape.hpp"
 #include "reports/figures.hpp"
 #include "reports/process.hpp"
 #include "reports/run_data.hpp"
@@ -20,19 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Html(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string Html(std::string_view s) { return HtmlText(s); }
 
 std::string Num(double x, const char* fmt = "%.6g") {
   char buf[40];
@@ -194,6 +183,30 @@ constexpr const char* kCheckScript = R"(<script>
 })();
 </script>)";
 
+/// The file that marks a folder as pdw's own report (see CheckReportFolder).
+constexpr const char* kReportMarker = ".pdw-report";
+
+/// A report replaces files of fixed names (index.html, RUN/steps.png, ...) in its folder, so it may
+/// only write into a new or empty folder, or one that an earlier report marked as its own. And no run
+/// directory may be the folder of one of its runs (OUT/LABEL): the report would replace the run's
+/// champion.mp4 with a copy of itself.
+void CheckReportFolder(const fs::path& out, const std::vector<std::string>& run_dirs) {
+  std::error_code ec;
+  if (!fs::exists(out, ec)) return;
+  if (!fs::is_directory(out, ec)) ThrowInputError(out.string(), 0, "--out", "exists and is not a directory");
+  if (!fs::is_empty(out, ec) && !fs::exists(out / kReportMarker, ec)) {
+    ThrowInputError(out.string(), 0, "--out",
+                    "a folder that holds files and is not a report of pdw's; give a new or empty folder");
+  }
+  for (const std::string& d : run_dirs) {
+    for (fs::path p = fs::weakly_canonical(fs::absolute(d), ec); !ec && p != p.parent_path(); p = p.parent_path()) {
+      if (fs::equivalent(p, out, ec)) {
+        ThrowInputError(out.string(), 0, "--out", "holds the run directory " + d + "; give a folder outside it");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 ReportResult BuildReport(const std::vector<std::string>& run_dirs, const std::string& out_dir,
@@ -210,7 +223,10 @@ ReportResult BuildReport(const std::vector<std::string>& run_dirs, const std::st
   const std::vector<std::string> labels = UniqueLabels(runs);
 
   const fs::path out(out_dir);
+  CheckReportFolder(out, run_dirs);
   fs::create_directories(out);
+  // Marks the folder as a report, so that the next report may write into it again.
+  WriteFileAtomically((out / kReportMarker).string(), "This folder is a report written by pdw report.\n");
   const bool renderer = RendererAvailable(options);
   ReportResult result;
 

@@ -25,8 +25,9 @@ struct ReportResult {
 };
 
 /// Builds the report of `run_dirs` into `out_dir` (created if needed). Reads only the run files;
-/// throws InputError for a missing or corrupt run file (before anything is written) and
-/// std::runtime_error when gnuplot fails.
+/// throws InputError for a missing or corrupt run file, or for an `out_dir` that holds files of
+/// someone else's (it must be new, empty, or marked `.pdw-report` by an earlier report) or holds one
+/// of the runs, all before anything is written; throws std::runtime_error when gnuplot fails.
 ReportResult BuildReport(const std::vector<std::string>& run_dirs, const std::string& out_dir,
                          const ReportOptions& options);
 

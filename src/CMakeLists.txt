@@ -33,6 +33,7 @@ add_executable(pdw
   cli/evolve_command.cpp
   cli/render_command.cpp
   cli/report_command.cpp
+  cli/path_checks.cpp
 )
 target_link_libraries(pdw PRIVATE pdw::core CLI11::CLI11 pdw_options)
 set_target_properties(pdw PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -23,11 +23,16 @@ target_link_libraries(core_tests PRIVATE pdw::core GTest::gtest pdw_options)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(core_tests PRIVATE ${PDW_TEST_DEFINES})
 add_dependencies(core_tests pdw)
-set(_core_test_env "")
+# Sanitizer builds: third-party libraries (ODE, Mesa) are not instrumented, and what the sanitizers
+# report inside them is suppressed by library, each entry with its reason, in tsan.supp and
+# lsan.supp. Every suite sets this environment, and the pdw processes a test starts inherit it.
+set(PDW_SANITIZER_TEST_ENV "")
 if(PDW_SANITIZE STREQUAL "thread")
-  # ODE is not instrumented; tsan.supp says which of its reports is suppressed and why.
-  set(_core_test_env "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+  set(PDW_SANITIZER_TEST_ENV "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+elseif(PDW_SANITIZE STREQUAL "address")
+  set(PDW_SANITIZER_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endif()
-gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${_core_test_env}")
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${PDW_SANITIZER_TEST_ENV}")
 add_subdirectory(reports)
 add_subdirectory(render)  # render_tests (tests/render/)
+add_subdirectory(hostile) # hostile_tests: the hostile-input corpus (tests/hostile/cases/)

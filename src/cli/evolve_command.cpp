@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/path_checks.hpp"
 #include "core/config.hpp"
 #include "core/input_error.hpp"
 #include "evo/evolution.hpp"
@@ -60,6 +61,7 @@ void AddEvolveCommand(CLI::App& app, Action& action) {
   cmd->callback([opt, seed, &action] {
     opt->seed_given = seed->count() > 0;
     action = [opt] {
+      CheckInputFile(opt->config, "--config");
       Config config = LoadConfig(opt->config);
       if (opt->seed_given) config.evolution.seed = opt->seed;
       EvolveOptions o;

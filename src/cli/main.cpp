@@ -3,8 +3,10 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "cli/commands.hpp"
+#include "cli/path_checks.hpp"
 #include "core/input_error.hpp"
 
 int main(int argc, char** argv) {
@@ -25,16 +27,23 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "pdw: %s (see pdw --help)\n", e.what());
+    std::fprintf(stderr, "pdw: %s (see pdw --help)\n", pdw::cli::OneLine(e.what()).c_str());
     return 2;
   }
   try {
     return action ? action() : 2;
   } catch (const pdw::InputError& e) {
-    std::fprintf(stderr, "pdw: %s\n", e.what());
+    // One line whatever the message quotes: a path may hold a newline.
+    std::fprintf(stderr, "pdw: %s\n", pdw::cli::OneLine(e.what()).c_str());
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // NOTE: a file-system failure (no space, no permission, a vanished folder) is the user's to fix,
+    // so it is exit 2 naming the path, as bad input is; exit 1 is for pdw's own failures.
+    const std::string where = e.path1().empty() ? std::string(e.what()) : e.path1().string() + ": " + e.code().message();
+    std::fprintf(stderr, "pdw: %s\n", pdw::cli::OneLine(where).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pdw: error: %s\n", e.what());
+    std::fprintf(stderr, "pdw: error: %s\n", pdw::cli::OneLine(e.what()).c_str());
     return 1;
   }
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/path_checks.hpp"
 #include "reports/report.hpp"
 
 namespace pdw::cli {
@@ -27,6 +28,9 @@ void AddReportCommand(CLI::App& app, Action& action) {
   cmd->add_option("--bins", opt->bins, "Fitness bins of the density figure (Fig. 7)")->capture_default_str();
   cmd->callback([opt, &action] {
     action = [opt] {
+      for (const std::string& run : opt->runs) CheckInputDirectory(run, "", "run directory");
+      // A report folder that holds a run would put its run folder where the run is.
+      CheckOutputDirectory(opt->out, "--out", opt->runs);
       reports::ReportOptions o;
       // The renderer is this same program: /proc/self/exe names it even when pdw is not on PATH.
       std::error_code ec;

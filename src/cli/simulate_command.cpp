@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/path_checks.hpp"
 #include "core/config.hpp"
 #include "core/genome.hpp"
 #include "core/input_error.hpp"
@@ -28,6 +29,9 @@ void AddSimulateCommand(CLI::App& app, Action& action) {
   cmd->add_option("--trajectory", opt->trajectory, "Write the trajectory (JSON Lines, docs/trajectory.md) here");
   cmd->callback([opt, &action] {
     action = [opt] {
+      CheckInputFile(opt->config, "--config");
+      CheckInputFile(opt->genome, "--genome");
+      if (!opt->trajectory.empty()) CheckOutputFile(opt->trajectory, "--trajectory", {opt->config, opt->genome});
       const Config config = LoadConfig(opt->config);
       const Genome genome = LoadGenome(opt->genome, config);
       Evaluation result;

@@ -21,10 +21,6 @@ target_compile_definitions(render_tests PRIVATE
   PDW_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   PDW_GOLDEN_OUT="${CMAKE_CURRENT_BINARY_DIR}/golden_out")
 add_dependencies(render_tests pdw)
-set(_render_test_env "")
-if(PDW_SANITIZE STREQUAL "thread")
-  # Mesa's llvmpipe is not instrumented; tsan.supp says why its reports are suppressed.
-  set(_render_test_env "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
-endif()
+# PDW_SANITIZER_TEST_ENV (tests/CMakeLists.txt): the suppressions for Mesa and ODE under sanitizers.
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 120 LABELS render ENVIRONMENT "${_render_test_env}")
+                     PROPERTIES TIMEOUT 120 LABELS render ENVIRONMENT "${PDW_SANITIZER_TEST_ENV}")

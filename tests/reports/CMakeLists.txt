@@ -11,4 +11,4 @@ target_link_libraries(reports_tests PRIVATE pdw::reports pdw::reports_synthetic 
 target_include_directories(reports_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(reports_tests PRIVATE PDW_BINARY="$<TARGET_FILE:pdw>")
 add_dependencies(reports_tests pdw)
-gtest_discover_tests(reports_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(reports_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 ENVIRONMENT "${PDW_SANITIZER_TEST_ENV}")

@@ -1,0 +1,16 @@
+# hostile_tests: the hostile-input corpus (cases/*.cases, format in README.md). Each case is one
+# ctest test named Corpus/Hostile.Case/NAME, labelled "hostile".
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(hostile_tests hostile_test.cpp)
+target_link_libraries(hostile_tests PRIVATE pdw::reports_synthetic GTest::gtest_main pdw_options)
+target_compile_definitions(hostile_tests PRIVATE
+  PDW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PDW_BINARY="$<TARGET_FILE:pdw>"
+  PDW_HOSTILE_CASES="${CMAKE_CURRENT_SOURCE_DIR}/cases")
+add_dependencies(hostile_tests pdw)
+# Adding a case changes no source file: rerun discovery whenever a .cases file changes.
+file(GLOB _hostile_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.cases)
+set_property(TARGET hostile_tests APPEND PROPERTY LINK_DEPENDS ${_hostile_cases})
+gtest_discover_tests(hostile_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 LABELS hostile ENVIRONMENT "${PDW_SANITIZER_TEST_ENV}")

@@ -1,0 +1,357 @@
+// The hostile-input corpus: every case in tests/hostile/cases/*.cases is one ctest test. A case gives
+// pdw the files it is handed, runs one command line (as an argument vector, never through a shell),
+// and checks the exit code, a substring of the one-line message, that every file that existed before
+// the command is byte-identical afterwards, and that no injected command ran (no file named PWNED
+// appears). tests/hostile/README.md describes the format.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "reports/synthetic_run.hpp"
+
+namespace pdw::hostile {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// One line of a case: its directive and its arguments, escapes already decoded.
+struct Directive {
+  std::string name;
+  std::vector<std::string> args;
+  int line = 0;
+};
+
+struct Case {
+  std::string name;   ///< [name] in the file; the test's name
+  std::string file;   ///< which .cases file, for messages
+  int line = 0;
+  std::vector<Directive> given;   ///< set-up, in order
+  std::vector<std::string> argv;  ///< the pdw command line, without "pdw"
+  int exit_code = -1;
+  std::string message;            ///< substring of stderr (of stdout when exit 0)
+  std::vector<Directive> checks;  ///< absent / present / contains / lacks
+};
+
+int HexDigit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+/// Splits a line into words: blanks separate them; "..." holds blanks and C escapes (\n \r \t \\ \"
+/// \xHH, the last for any byte, e.g. invalid UTF-8). Outside quotes a backslash is a plain byte.
+std::vector<std::string> Words(const std::string& line, const std::string& where) {
+  std::vector<std::string> words;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    if (line[i] == ' ' || line[i] == '\t') {
+      ++i;
+      continue;
+    }
+    std::string w;
+    if (line[i] == '"') {
+      ++i;
+      for (;;) {
+        if (i >= line.size()) throw std::runtime_error(where + ": unterminated \"");
+        const char c = line[i++];
+        if (c == '"') break;
+        if (c != '\\') {
+          w += c;
+          continue;
+        }
+        if (i >= line.size()) throw std::runtime_error(where + ": a lone \\ at the end");
+        const char e = line[i++];
+        if (e == 'n') w += '\n';
+        else if (e == 'r') w += '\r';
+        else if (e == 't') w += '\t';
+        else if (e == '\\' || e == '"') w += e;
+        else if (e == 'x' && i + 1 < line.size() && HexDigit(line[i]) >= 0 && HexDigit(line[i + 1]) >= 0) {
+          w += static_cast<char>(HexDigit(line[i]) * 16 + HexDigit(line[i + 1]));
+          i += 2;
+        } else {
+          throw std::runtime_error(where + ": unknown escape \\" + std::string(1, e));
+        }
+      }
+    } else {
+      while (i < line.size() && line[i] != ' ' && line[i] != '\t') w += line[i++];
+    }
+    words.push_back(w);
+  }
+  return words;
+}
+
+std::vector<Case> LoadCases() {
+  std::vector<Case> cases;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(PDW_HOSTILE_CASES)) {
+    if (e.path().extension() == ".cases") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) {
+    std::ifstream in(f);
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+      ++n;
+      const std::string where = f.filename().string() + ":" + std::to_string(n);
+      const std::size_t start = line.find_first_not_of(" \t");
+      if (start == std::string::npos || line[start] == '#') continue;
+      if (line[start] == '[') {
+        const std::size_t end = line.find(']', start);
+        if (end == std::string::npos) throw std::runtime_error(where + ": [name without ]");
+        Case c;
+        c.name = line.substr(start + 1, end - start - 1);
+        c.file = f.filename().string();
+        c.line = n;
+        for (const char ch : c.name) {
+          if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_') throw std::runtime_error(where + ": a case name is letters, digits and _");
+        }
+        for (const Case& other : cases) {
+          if (other.name == c.name) throw std::runtime_error(where + ": case " + c.name + " is already defined");
+        }
+        cases.push_back(c);
+        continue;
+      }
+      if (cases.empty()) throw std::runtime_error(where + ": a directive before the first [case]");
+      Case& c = cases.back();
+      std::vector<std::string> w = Words(line, where);
+      Directive d{w[0], {w.begin() + 1, w.end()}, n};
+      if (d.name == "given") {
+        if (d.args.empty()) throw std::runtime_error(where + ": given what?");
+        c.given.push_back({d.args[0], {d.args.begin() + 1, d.args.end()}, n});
+      } else if (d.name == "pdw") {
+        c.argv = d.args;
+      } else if (d.name == "exit") {
+        if (d.args.size() != 1) throw std::runtime_error(where + ": exit N");
+        c.exit_code = std::stoi(d.args[0]);
+      } else if (d.name == "message") {
+        if (d.args.size() != 1) throw std::runtime_error(where + ": message \"TEXT\"");
+        c.message = d.args[0];
+      } else if (d.name == "absent" || d.name == "present" || d.name == "contains" || d.name == "lacks") {
+        c.checks.push_back(d);
+      } else {
+        throw std::runtime_error(where + ": unknown directive '" + d.name + "'");
+      }
+    }
+  }
+  for (const Case& c : cases) {
+    if (c.argv.empty() || c.exit_code < 0) {
+      throw std::runtime_error(c.file + ":" + std::to_string(c.line) + ": case " + c.name + " needs a pdw line and an exit line");
+    }
+  }
+  return cases;
+}
+
+const std::vector<Case>& AllCases() {
+  static const std::vector<Case> cases = LoadCases();
+  return cases;
+}
+
+/// {dir} is the case's own folder (absolute), {src} the source tree.
+std::string Expand(std::string s, const fs::path& dir) {
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"{dir}", dir.string()}, {"{src}", PDW_SOURCE_DIR}}) {
+    for (std::size_t p = s.find(key); p != std::string::npos; p = s.find(key, p + value.size())) s.replace(p, key.size(), value);
+  }
+  return s;
+}
+
+std::string ReadAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Outcome {
+  int code = -1;  ///< exit code, 128 + N for a signal, -1 when it could not be started or timed out
+  std::string out, err;
+};
+
+/// Runs pdw with `args` in `cwd` (execv: no shell ever sees the words), stdin from /dev/null.
+Outcome RunPdw(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& out_file, const fs::path& err_file) {
+  std::vector<std::string> argv{PDW_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> c_argv;
+  for (std::string& a : argv) c_argv.push_back(a.data());
+  c_argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) return {};
+  if (pid == 0) {
+    const int in = open("/dev/null", O_RDONLY);
+    const int out = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (in < 0 || out < 0 || err < 0 || chdir(cwd.c_str()) != 0) _exit(126);
+    dup2(in, 0);
+    dup2(out, 1);
+    dup2(err, 2);
+    execv(c_argv[0], c_argv.data());
+    _exit(127);
+  }
+  // A case that hangs fails instead of holding up the suite (ctest's TIMEOUT is the outer bound).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(240);
+  int status = 0;
+  Outcome r;
+  for (;;) {
+    const pid_t w = waitpid(pid, &status, WNOHANG);
+    if (w == pid) break;
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      r.err = "(timed out)";
+      return r;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
+  r.out = ReadAll(out_file);
+  r.err = ReadAll(err_file);
+  return r;
+}
+
+/// Makes what a `given` line asks for, inside `dir`.
+void Give(const Directive& g, const fs::path& dir, const fs::path& logs) {
+  auto arg = [&](std::size_t i) {
+    if (i >= g.args.size()) throw std::runtime_error("line " + std::to_string(g.line) + ": given " + g.name + " needs more arguments");
+    return Expand(g.args[i], dir);
+  };
+  auto at = [&](std::size_t i) { return dir / arg(i); };
+  if (g.name == "file") {
+    fs::create_directories(at(0).parent_path());
+    std::ofstream(at(0), std::ios::binary) << arg(1);
+  } else if (g.name == "copy") {
+    fs::create_directories(at(0).parent_path());
+    fs::copy_file(fs::path(PDW_SOURCE_DIR) / arg(1), at(0));
+  } else if (g.name == "mkdir") {
+    fs::create_directories(at(0));
+  } else if (g.name == "symlink") {
+    fs::create_symlink(arg(1), at(0));
+  } else if (g.name == "hardlink") {
+    fs::create_hard_link(at(1), at(0));
+  } else if (g.name == "run") {
+    reports::SyntheticRunDef def;
+    if (g.args.size() >= 3) {
+      def.population = std::stoi(arg(1));
+      def.generations = std::stoi(arg(2));
+    }
+    reports::WriteSyntheticRun(at(0).string(), def);
+  } else if (g.name == "pdw") {
+    std::vector<std::string> args;
+    for (std::size_t i = 0; i < g.args.size(); ++i) args.push_back(arg(i));
+    const Outcome r = RunPdw(args, dir, logs / "given.out", logs / "given.err");
+    if (r.code != 0) throw std::runtime_error("line " + std::to_string(g.line) + ": given pdw failed (" + std::to_string(r.code) + "): " + r.err);
+  } else {
+    throw std::runtime_error("line " + std::to_string(g.line) + ": unknown given '" + g.name + "'");
+  }
+}
+
+/// Every regular file under `dir` (symlinks followed for content), by path relative to `dir`.
+std::map<std::string, std::string> Snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+    std::error_code ec;
+    if (fs::is_regular_file(it->path(), ec)) files[fs::relative(it->path(), dir).string()] = ReadAll(it->path());
+  }
+  return files;
+}
+
+/// Control bytes shown as escapes, so that a failure message about a hostile name stays readable.
+std::string Show(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u >= 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+class Hostile : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Hostile, Case) {
+  const Case& c = GetParam();
+  SCOPED_TRACE(c.file + ":" + std::to_string(c.line) + ": [" + c.name + "]");
+  const fs::path root = fs::temp_directory_path() / ("pdw_hostile_" + std::to_string(getpid()));
+  const fs::path dir = root / c.name;
+  const fs::path logs = root / (c.name + ".logs");
+  fs::remove_all(dir);
+  fs::remove_all(logs);
+  fs::create_directories(dir);
+  fs::create_directories(logs);
+  for (const Directive& g : c.given) Give(g, dir, logs);
+  const std::map<std::string, std::string> before = Snapshot(dir);
+
+  std::vector<std::string> args;
+  for (const std::string& a : c.argv) args.push_back(Expand(a, dir));
+  const Outcome r = RunPdw(args, dir, logs / "stdout", logs / "stderr");
+  const std::string said = "stdout: " + Show(r.out) + "\nstderr: " + Show(r.err);
+
+  EXPECT_EQ(r.code, c.exit_code) << said;
+  if (c.exit_code != 0) {
+    // A refusal is exactly one line on stderr.
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << said;
+    EXPECT_TRUE(!r.err.empty() && r.err.back() == '\n') << said;
+  }
+  if (!c.message.empty()) {
+    const std::string& where = c.exit_code == 0 ? r.out + r.err : r.err;
+    EXPECT_NE(where.find(Expand(c.message, dir)), std::string::npos) << "expected '" << Show(c.message) << "'\n" << said;
+  }
+  // Nothing that was there before the command changed or went away.
+  for (const auto& [path, content] : before) {
+    std::error_code ec;
+    if (!fs::is_regular_file(dir / path, ec)) {
+      ADD_FAILURE() << "deleted: " << Show(path) << "\n" << said;
+    } else if (ReadAll(dir / path) != content) {
+      ADD_FAILURE() << "changed: " << Show(path) << "\n" << said;
+    }
+  }
+  // An injected command in the corpus always creates a file named PWNED somewhere in {dir}.
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+    EXPECT_EQ(it->path().filename().string().find("PWNED"), std::string::npos) << "a command ran: " << Show(it->path().string());
+  }
+  for (const Directive& d : c.checks) {
+    const fs::path p = dir / Expand(d.args.at(0), dir);
+    if (d.name == "absent") {
+      EXPECT_FALSE(fs::exists(fs::symlink_status(p))) << "exists: " << Show(p.string()) << "\n" << said;
+    } else if (d.name == "present") {
+      EXPECT_TRUE(fs::exists(p)) << "missing: " << Show(p.string()) << "\n" << said;
+    }
+    if (d.name == "contains" || d.name == "lacks") {
+      const std::string text = ReadAll(p), want = Expand(d.args.at(1), dir);
+      EXPECT_EQ(text.find(want) != std::string::npos, d.name == "contains")
+          << Show(p.string()) << (d.name == "contains" ? " lacks " : " contains ") << "'" << Show(want) << "'";
+    }
+  }
+  if (!HasFailure()) {
+    fs::remove_all(dir);
+    fs::remove_all(logs);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, Hostile, ::testing::ValuesIn(AllCases()),
+                         [](const ::testing::TestParamInfo<Case>& param) { return param.param.name; });
+
+}  // namespace
+}  // namespace pdw::hostile
