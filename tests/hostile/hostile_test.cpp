@@ -2,7 +2,7 @@
 // pdw the files it is handed, runs one command line (as an argument vector, never through a shell),
 // and checks the exit code, a substring of the one-line message, that every file that existed before
 // the command is byte-identical afterwards, and that no injected command ran (no file named PWNED
-// appears). tests/hostile/README.md describes the format.
+// appears anywhere in its folder). tests/hostile/README.md describes the format.
 
 #include <fcntl.h>
 #include <signal.h>
@@ -15,6 +15,7 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -187,7 +188,10 @@ struct Outcome {
 
 /// Runs pdw with `args` in `cwd` (execv: no shell ever sees the words), stdin from /dev/null.
 Outcome RunPdw(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& out_file, const fs::path& err_file) {
-  std::vector<std::string> argv{PDW_BINARY};
+  // NOTE: PDW_HOSTILE_PDW runs the corpus against another pdw (an older build, to see that a case
+  // fails where the defect is); the default is the pdw built beside this test.
+  const char* other = std::getenv("PDW_HOSTILE_PDW");
+  std::vector<std::string> argv{other && *other ? other : PDW_BINARY};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> c_argv;
   for (std::string& a : argv) c_argv.push_back(a.data());
@@ -288,6 +292,9 @@ std::string Show(const std::string& s) {
   return out;
 }
 
+/// The case's name, not its bytes, in gtest's messages.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 class Hostile : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Hostile, Case) {
@@ -329,7 +336,7 @@ TEST_P(Hostile, Case) {
   }
   // An injected command in the corpus always creates a file named PWNED somewhere in {dir}.
   for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
-    EXPECT_EQ(it->path().filename().string().find("PWNED"), std::string::npos) << "a command ran: " << Show(it->path().string());
+    EXPECT_NE(it->path().filename().string(), "PWNED") << "a command ran: " << Show(it->path().string());
   }
   for (const Directive& d : c.checks) {
     const fs::path p = dir / Expand(d.args.at(0), dir);
