@@ -12,6 +12,7 @@ add_executable(render_tests
   golden_test.cpp
   video_encoder_test.cpp
   render_command_test.cpp
+  render_signal_test.cpp
 )
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(render_tests PRIVATE pdw::render GTest::gtest_main PkgConfig::RENDER_TEST_FFMPEG pdw_options)
