@@ -7,6 +7,7 @@ add_executable(reports_tests
   report_test.cpp
   report_browser_test.cpp
   escape_test.cpp
+  process_test.cpp
 )
 target_link_libraries(reports_tests PRIVATE pdw::reports pdw::reports_synthetic GTest::gtest_main pdw_options)
 target_include_directories(reports_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
