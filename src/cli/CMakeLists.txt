@@ -5,6 +5,7 @@ add_executable(pdw
   simulate_command.cpp
   evolve_command.cpp
   evaluation_backend.cpp
+  path_checks.cpp
   render_command.cpp
   report_command.cpp
 )

@@ -10,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/evaluation_backend.hpp"
 #include "cli/numeric_option.hpp"
+#include "cli/path_checks.hpp"
 #include "core/config.hpp"
 #include "core/input_error.hpp"
 #include "evo/evaluator.hpp"
@@ -55,6 +56,7 @@ void PrintProgress(const GenerationReport& r, bool terminal) {
 /// The search itself (rank 0, or the only process): reads the config, runs, reports. Bad input
 /// throws InputError before the banner, so a refusal is one line.
 int RunEvolution(const EvolveArgs& args, EvaluationBackend& backend) {
+  CheckInputFile(args.config, "--config");
   Config config = LoadConfig(args.config);
   if (args.seed_given) config.evolution.seed = args.seed;
   EvolveOptions o;

@@ -3,8 +3,10 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "cli/commands.hpp"
+#include "cli/path_checks.hpp"
 #include "core/input_error.hpp"
 #include "mpi/launcher.hpp"
 
@@ -29,17 +31,24 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return rank == 0 ? app.exit(e) : 0;
   } catch (const CLI::ParseError& e) {
-    if (rank == 0) std::fprintf(stderr, "pdw: %s (see pdw --help)\n", e.what());
+    if (rank == 0) std::fprintf(stderr, "pdw: %s (see pdw --help)\n", pdw::cli::OneLine(e.what()).c_str());
     return 2;
   }
   try {
     return action ? action() : 2;
   } catch (const pdw::InputError& e) {
-    if (rank == 0) std::fprintf(stderr, "pdw: %s\n", e.what());
+    // One line whatever the message quotes: a path may hold a newline.
+    if (rank == 0) std::fprintf(stderr, "pdw: %s\n", pdw::cli::OneLine(e.what()).c_str());
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // NOTE: a file-system failure (no space, no permission, a vanished folder) is the user's to fix,
+    // so it is exit 2 naming the path, as bad input is; exit 1 is for pdw's own failures.
+    const std::string where = e.path1().empty() ? std::string(e.what()) : e.path1().string() + ": " + e.code().message();
+    if (rank == 0) std::fprintf(stderr, "pdw: %s\n", pdw::cli::OneLine(where).c_str());
     return 2;
   } catch (const std::exception& e) {
-    if (rank == 0) std::fprintf(stderr, "pdw: error: %s\n", e.what());
-    else std::fprintf(stderr, "pdw: rank %d: error: %s\n", rank, e.what());
+    if (rank == 0) std::fprintf(stderr, "pdw: error: %s\n", pdw::cli::OneLine(e.what()).c_str());
+    else std::fprintf(stderr, "pdw: rank %d: error: %s\n", rank, pdw::cli::OneLine(e.what()).c_str());
     return 1;
   }
 }

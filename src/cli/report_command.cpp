@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/numeric_option.hpp"
+#include "cli/path_checks.hpp"
 #include "reports/report.hpp"
 
 namespace pdw::cli {
@@ -29,6 +30,9 @@ void AddReportCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->callback([opt, &action] {
     action = [opt] {
+      for (const std::string& run : opt->runs) CheckInputDirectory(run, "", "run directory");
+      // A report folder that holds a run would put its run folder where the run is.
+      CheckOutputDirectory(opt->out, "--out", opt->runs);
       reports::ReportOptions o;
       // The renderer is this same program: /proc/self/exe names it even when pdw is not on PATH.
       std::error_code ec;

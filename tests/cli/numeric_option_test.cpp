@@ -133,7 +133,7 @@ TEST_F(NumericOptions, HelpStatesEachRange) {
 
 TEST_F(NumericOptions, SimulateRefusesADirectoryOrAnEndlessFileAsInput) {
   ExpectRefused("simulate --config " + dir_.string() + " --genome " + kSrc + "/configs/genomes/reference.json",
-                dir_.string() + ": is a directory; expected a config file");
+                dir_.string() + ": --config: cannot open the file (it is a directory)");
   ExpectRefused("simulate --config /dev/zero --genome " + kSrc + "/configs/genomes/reference.json",
                 "/dev/zero: larger than 16 MiB; a config file is a small text file");
   ExpectRefused("simulate --config " + kSrc + "/configs/reference.yaml --genome /dev/zero",
