@@ -5,6 +5,8 @@
 #include <cmath>
 #include <map>
 
+#include "evo/run_format.hpp"
+
 namespace pdw::reports {
 
 std::vector<GenerationStats> ComputeGenerationStats(const RunData& run) {
@@ -32,12 +34,11 @@ std::vector<GenerationStats> ComputeGenerationStats(const RunData& run) {
       s.steps_max = std::max(s.steps_max, r->steps);
       ++s.deaths[static_cast<std::size_t>(r->death)];
     }
-    std::sort(fitness.begin(), fitness.end());
     const std::size_t n = fitness.size();
-    s.fitness_min = fitness.front();
-    s.fitness_max = fitness.back();
+    s.fitness_min = *std::min_element(fitness.begin(), fitness.end());
+    s.fitness_max = *std::max_element(fitness.begin(), fitness.end());
     s.fitness_mean = fit_sum / static_cast<double>(n);
-    s.fitness_median = n % 2 ? fitness[n / 2] : 0.5 * (fitness[n / 2 - 1] + fitness[n / 2]);
+    s.fitness_median = Median(fitness);  // the run files' own median (evo/run_format.hpp)
     s.steps_mean = steps_sum / static_cast<double>(n);
     out.push_back(s);
   }

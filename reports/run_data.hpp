@@ -1,8 +1,8 @@
 #pragma once
 // A finished (or interrupted) evolution run, read back from its run directory and nothing else, so
-// that an archived run can be reported again. The files and their columns are the ones `pdw evolve`
-// writes (docs/reports.md lists them); a missing or corrupt file is an InputError naming the file,
-// the line and the column.
+// that an archived run can be reported again. The files are read through their one description
+// (evo/run_format.hpp, docs/run_directory.md), and checked against each other: a missing, corrupt or
+// inconsistent file is an InputError naming the file, the line and the column.
 
 #include <array>
 #include <cstdint>
@@ -13,13 +13,13 @@
 
 #include "core/config.hpp"
 #include "core/genes.hpp"
+#include "sim/evaluation.hpp"
 
 namespace pdw::reports {
 
-/// The causes of death, in the order of individuals.csv's death_reason vocabulary.
-inline constexpr std::array<std::string_view, 8> kDeathReasons = {
-    "timeout", "hip_touched", "upper_leg_touched", "arm_touched",
-    "leg_above_torso", "stalled", "non_finite", "exploded"};
+/// The causes of death, in the order of individuals.csv's death_reason vocabulary (the one list,
+/// sim/evaluation.hpp).
+inline constexpr const auto& kDeathReasons = kDeathReasonNames;
 
 /// One row of individuals.csv: the columns the report needs.
 struct IndividualRow {
@@ -74,8 +74,5 @@ struct RunData {
 /// Reads config.yaml, individuals.csv, generations.csv and champion.json from `dir`.
 /// Throws InputError naming the file (and line, and column) for a missing or corrupt file.
 RunData LoadRun(const std::string& dir);
-
-/// Splits one CSV line at commas (the run files never quote fields). Exposed for tests.
-std::vector<std::string_view> SplitCsvLine(std::string_view line);
 
 }  // namespace pdw::reports

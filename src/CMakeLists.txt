@@ -18,6 +18,8 @@ add_library(pdw_core
   evo/operators.cpp
   evo/population.cpp
   evo/evaluator.cpp
+  evo/run_format.cpp
+  evo/algorithm_state.cpp
   evo/run_directory.cpp
   evo/evolution.cpp
 )

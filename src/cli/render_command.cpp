@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 #include "core/genes.hpp"
 #include "core/genome.hpp"
 #include "core/input_error.hpp"
+#include "evo/run_format.hpp"
 #include "render/png_io.hpp"
 #include "render/renderer.hpp"
 #include "sim/evaluate.hpp"
@@ -34,88 +36,28 @@ struct RenderOptions {
   double hold = 1.0;
 };
 
-// Splits one CSV line; fields may be double-quoted (with "" for a quote).
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        fields.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else if (c != '\r') {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
-
-double ParseNumber(const std::string& text, const std::string& file, int line, const std::string& key) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
-  ThrowInputError(file, line, key, "not a number: '" + text + "'");
-}
-
-/// The genome with the highest fitness in `generation` of a run's individuals.csv.
+/// The genome with the highest fitness in `generation` of a run's individuals.csv (the first of a
+/// tie), read through the file's one description (evo/run_format.hpp).
 Genome BestOfGeneration(const std::string& csv, int generation, const Config& config) {
-  std::ifstream in(csv);
-  if (!in) ThrowInputError(csv, 0, "", "missing: a run directory holds individuals.csv (is the run complete?)");
-  std::string line;
-  if (!std::getline(in, line)) ThrowInputError(csv, 1, "", "empty file; expected a header row");
-  const std::vector<std::string> header = SplitCsv(line);
-  auto column = [&](const std::string& name) -> int {
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return int(i);
-    }
-    return -1;
-  };
-  const int gen_col = column("generation"), fit_col = column("fitness");
-  if (gen_col < 0 || fit_col < 0) ThrowInputError(csv, 1, "", "the header lacks the 'generation' or 'fitness' column");
-  std::vector<std::pair<Gene, int>> gene_cols;
-  for (std::size_t g = 0; g < kGeneCount; ++g) {
-    const int c = column(std::string(kGenes[g].name));
-    if (c >= 0) gene_cols.emplace_back(static_cast<Gene>(g), c);
-  }
-  double best = -std::numeric_limits<double>::infinity();
-  nlohmann::json best_genes;
-  int best_line = 0, n = 1, lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty()) continue;
-    const std::vector<std::string> row = SplitCsv(line);
-    if (row.size() != header.size()) {
-      ThrowInputError(csv, n, "", std::to_string(row.size()) + " fields, the header has " + std::to_string(header.size()));
-    }
-    const int gen = static_cast<int>(ParseNumber(row[gen_col], csv, n, "generation"));
+  const auto& cols = IndividualColumns();
+  const std::size_t c_gen = ColumnIndex(cols, "generation"), c_fit = ColumnIndex(cols, "fitness");
+  std::vector<std::size_t> c_genes;
+  for (const GeneInfo& g : kGenes) c_genes.push_back(ColumnIndex(cols, g.name));
+  std::optional<CsvRecord> best;
+  int lo = std::numeric_limits<int>::max(), hi = -1;
+  ReadRunCsv(csv, cols, [&](const CsvRecord& row) {
+    const int gen = static_cast<int>(row.values[c_gen]);
     lo = std::min(lo, gen);
     hi = std::max(hi, gen);
-    if (gen != generation) continue;
-    const double fitness = ParseNumber(row[fit_col], csv, n, "fitness");
-    if (!(fitness > best) && !best_genes.is_null()) continue;
-    best = fitness;
-    best_line = n;
-    best_genes = nlohmann::json::object();
-    for (const auto& [gene, c] : gene_cols) best_genes[std::string(Info(gene).name)] = ParseNumber(row[c], csv, n, std::string(Info(gene).name));
-  }
-  if (best_genes.is_null()) {
+    if (gen == generation && (!best || row.values[c_fit] > best->values[c_fit])) best = row;
+  });
+  if (!best) {
     const std::string range = lo <= hi ? " (the run has generations " + std::to_string(lo) + " to " + std::to_string(hi) + ")" : " (no rows)";
     ThrowInputError(csv, 0, "--generation", "no individual in generation " + std::to_string(generation) + range);
   }
-  return GenomeFromJson({{"genes", best_genes}}, config, csv + ":" + std::to_string(best_line));
+  nlohmann::json genes = nlohmann::json::object();
+  for (std::size_t g = 0; g < kGeneCount; ++g) genes[std::string(kGenes[g].name)] = best->values[c_genes[g]];
+  return GenomeFromJson({{"genes", genes}}, config, csv + ":" + std::to_string(best->line));
 }
 
 Trajectory SimulateToTrajectory(const Genome& genome, const Config& config, const std::string& source) {
@@ -164,26 +106,20 @@ int Run(const RenderOptions& o) {
   } else {
     const fs::path dir(o.run);
     if (!fs::is_directory(dir)) ThrowInputError(o.run, 0, "--run", "not a run directory (it does not exist)");
-    const std::string config_path = (dir / "config.yaml").string();
+    const std::string config_path = (dir / kConfigFile).string();
     if (!fs::exists(config_path)) ThrowInputError(config_path, 0, "--run", "missing: a run directory holds config.yaml");
     // Replay from the run's own config, so the body lives the life it was scored on.
     const Config config = LoadConfig(config_path);
     if (o.generation >= 0) {
-      trajectory = SimulateToTrajectory(BestOfGeneration((dir / "individuals.csv").string(), o.generation, config), config,
-                                        (dir / "individuals.csv").string());
+      trajectory = SimulateToTrajectory(BestOfGeneration((dir / kIndividualsFile).string(), o.generation, config), config,
+                                        (dir / kIndividualsFile).string());
       overlay.generation = std::to_string(o.generation);
     } else {
-      const std::string champion = (dir / "champion.json").string();
+      const std::string champion = (dir / kChampionFile).string();
       if (!fs::exists(champion)) ThrowInputError(champion, 0, "--champion", "missing: the run has no champion yet");
-      trajectory = SimulateToTrajectory(LoadGenome(champion, config), config, champion);
-      overlay.generation = "champion";
-      // champion.json says where the champion was born ({"origin": {"generation": G}}), if it can.
-      std::ifstream in(champion);
-      const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-      if (j.is_object() && j.contains("origin") && j["origin"].is_object() && j["origin"].contains("generation") &&
-          j["origin"]["generation"].is_number_integer()) {
-        overlay.generation = std::to_string(j["origin"]["generation"].get<int>()) + " (champion)";
-      }
+      const ChampionRecord c = ReadChampion(champion);
+      trajectory = SimulateToTrajectory(GenomeFromJson(ChampionGenesJson(c), config, champion), config, champion);
+      overlay.generation = std::to_string(c.generation) + " (champion)";
     }
     overlay.title = fs::absolute(dir).lexically_normal().filename().string();
     if (overlay.title.empty()) overlay.title = fs::absolute(dir).lexically_normal().parent_path().filename().string();

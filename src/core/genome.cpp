@@ -6,19 +6,20 @@
 #include <nlohmann/json.hpp>
 
 #include "core/input_error.hpp"
+#include "util/fnv1a.hpp"
 
 namespace pdw {
 
 std::uint64_t Genome::Hash() const {
-  // FNV-1a over the raw bits: two genomes hash equal only if every value is bitwise equal.
-  std::uint64_t h = 1469598103934665603ull;
+  // FNV-1a over the raw bits, least significant byte first: two genomes hash equal only if every
+  // value is bitwise equal.
+  std::uint64_t h = kFnv1aOffset;
   for (double v : values) {
     std::uint64_t bits = 0;
     std::memcpy(&bits, &v, sizeof bits);
-    for (int i = 0; i < 8; ++i) {
-      h ^= (bits >> (8 * i)) & 0xffu;
-      h *= 1099511628211ull;
-    }
+    char bytes[8];
+    for (int i = 0; i < 8; ++i) bytes[i] = static_cast<char>((bits >> (8 * i)) & 0xffu);
+    h = Fnv1a(std::string_view(bytes, sizeof bytes), h);
   }
   return h;
 }

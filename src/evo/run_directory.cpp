@@ -1,19 +1,24 @@
 #include "evo/run_directory.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
-#include <algorithm>
+#include <cassert>
+#include <cerrno>
 #include <cinttypes>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <numeric>
+#include <set>
 #include <sstream>
 
 #include "core/input_error.hpp"
+#include "evo/algorithm_state.hpp"
 #include "util/atomic_file.hpp"
+#include "util/fnv1a.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -21,28 +26,23 @@ using nlohmann::json;
 namespace pdw {
 namespace {
 
-constexpr const char* kCheckpoint = "checkpoint.json";
-constexpr const char* kIndividuals = "individuals.csv";
-constexpr const char* kGenerations = "generations.csv";
-constexpr const char* kChampion = "champion.json";
-constexpr const char* kConfig = "config.yaml";
+/// pdw's mark on a directory it started, and the file its lock is taken on.
+constexpr const char* kMark = ".pdw-run";
+/// A checkpoint holds one population and one champion: far below this (a P = 4096 run is ~5 MiB).
+constexpr std::uintmax_t kMaxCheckpointBytes = 256u << 20;
 
-/// %.17g: every double written to a CSV reads back to the same bits.
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string ErrnoText() { return std::strerror(errno); }
 
 void AppendDurably(const std::string& path, const std::string& text) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
-  if (fd < 0) throw std::runtime_error("cannot open " + path);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) ThrowInputError(path, 0, "", "cannot open for appending: " + ErrnoText());
   std::size_t done = 0;
   while (done < text.size()) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
     if (n < 0) {
+      const std::string why = ErrnoText();
       ::close(fd);
-      throw std::runtime_error("write failed: " + path);
+      ThrowInputError(path, 0, "", "write failed: " + why);
     }
     done += static_cast<std::size_t>(n);
   }
@@ -50,77 +50,10 @@ void AppendDurably(const std::string& path, const std::string& text) {
   ::close(fd);
 }
 
-std::uint64_t Checksum(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-json IndividualToJson(const Individual& ind) {
-  json genes = json::array();
-  for (double v : ind.genome.values) genes.push_back(v);
-  return {{"id", ind.id}, {"origin", std::string(ToString(ind.origin))}, {"parent1", ind.parent1},
-          {"parent2", ind.parent2}, {"genes", genes}, {"result", ToJson(ind.result)}, {"reused", ind.reused}};
-}
-
-Individual IndividualFromJson(const json& j) {
-  Individual ind;
-  ind.id = j.at("id").get<std::int64_t>();
-  const std::string origin = j.at("origin").get<std::string>();
-  ind.origin = origin == "initial" ? Origin::kInitial : origin == "survivor" ? Origin::kSurvivor : Origin::kOffspring;
-  ind.parent1 = j.at("parent1").get<std::int64_t>();
-  ind.parent2 = j.at("parent2").get<std::int64_t>();
-  const json& genes = j.at("genes");
-  if (genes.size() != kGeneCount) throw json::other_error::create(501, "wrong gene count", &j);
-  for (std::size_t i = 0; i < kGeneCount; ++i) ind.genome.values[i] = genes[i].get<double>();
-  ind.result = EvaluationFromJson(j.at("result"));
-  ind.evaluated = true;
-  ind.reused = j.at("reused").get<bool>();
-  return ind;
-}
-
-std::string IndividualRow(int generation, const Individual& ind) {
-  std::string row = std::to_string(generation) + "," + std::to_string(ind.id) + "," +
-                    std::string(ToString(ind.origin)) + "," + std::to_string(ind.parent1) + "," +
-                    std::to_string(ind.parent2);
-  for (double v : ind.genome.values) row += "," + Num(v);
-  const Evaluation& r = ind.result;
-  for (double v : {static_cast<double>(r.steps), r.distance, r.lifetime, r.avg_hip, r.avg_roll, r.froude,
-                   r.flight_time, r.energy.initial, r.energy.final, r.energy.max_rise, r.fitness}) {
-    row += "," + Num(v);
-  }
-  row += "," + std::string(ToString(r.death)) + "," + (ind.reused ? "1" : "0");
-  row += "," + std::to_string(r.limit_cycle.period) + "," + Num(PeriodError(r.limit_cycle)) + "\n";
-  return row;
-}
-
-std::string GenerationRow(const Population& pop, const GenerationSummary& s) {
-  std::vector<double> f;
-  double steps_sum = 0;
-  int steps_max = 0;
-  std::size_t best = 0;
-  std::vector<std::uint64_t> hashes;
-  for (std::size_t i = 0; i < pop.size(); ++i) {
-    f.push_back(pop[i].result.fitness);
-    steps_sum += pop[i].result.steps;
-    steps_max = std::max(steps_max, pop[i].result.steps);
-    if (pop[i].result.fitness > pop[best].result.fitness) best = i;
-    hashes.push_back(pop[i].genome.Hash());
-  }
-  std::sort(hashes.begin(), hashes.end());
-  const auto distinct = std::unique(hashes.begin(), hashes.end()) - hashes.begin();
-  std::vector<double> sorted = f;
-  std::sort(sorted.begin(), sorted.end());
-  const std::size_t n = sorted.size();
-  const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-  const double mean = std::accumulate(f.begin(), f.end(), 0.0) / n;
-  return std::to_string(s.generation) + "," + std::to_string(s.counts.evaluated) + "," +
-         std::to_string(s.counts.reused) + "," + Num(sorted.back()) + "," + Num(mean) + "," + Num(median) + "," +
-         Num(sorted.front()) + "," + std::to_string(steps_max) + "," + Num(steps_sum / n) + "," +
-         std::to_string(pop[best].id) + "," + std::to_string(distinct) + "," + Num(s.wall_time) + "\n";
+std::string Hex(std::uint64_t h) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016" PRIx64, h);
+  return buf;
 }
 
 std::uintmax_t SizeOf(const std::string& path) {
@@ -129,121 +62,351 @@ std::uintmax_t SizeOf(const std::string& path) {
   return ec ? 0 : n;
 }
 
+std::string ReadSmallFile(const std::string& path, std::uintmax_t max_bytes, const std::string& what) {
+  if (!fs::is_regular_file(path)) ThrowInputError(path, 0, "", "missing: " + what);
+  if (SizeOf(path) > max_bytes) ThrowInputError(path, 0, "", "too large for " + what);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) ThrowInputError(path, 0, "", "cannot read " + what + ": " + ErrnoText());
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Takes the run directory's lock (creating the mark file if missing). Refuses, naming the holder's
+/// pid as it recorded it, when another process holds it.
+RunLock Lock(const std::string& dir) {
+  const std::string mark = dir + "/" + kMark;
+  const int fd = ::open(mark.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) ThrowInputError(mark, 0, "--out", "cannot open the run directory's lock: " + ErrnoText());
+  RunLock lock(fd);
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    char buf[64] = {};
+    const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+    std::string holder = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string();
+    while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
+    ThrowInputError(dir, 0, "--out",
+                    "another pdw evolve is writing this run directory (" +
+                        (holder.empty() ? std::string("its pid is not recorded yet") : holder) +
+                        "); wait for it to finish or stop it first");
+  }
+  return lock;
+}
+
+/// Records who holds the lock, for the message of the process that is refused.
+void RecordHolder(const RunLock& lock) {
+  const std::string text = "pid " + std::to_string(::getpid()) + "\n";
+  // NOTE: written only after every check passed, so a refused run leaves the mark as it was.
+  if (::ftruncate(lock.fd(), 0) != 0 || ::pwrite(lock.fd(), text.data(), text.size(), 0) < 0) {
+    ThrowInputError(std::string(kMark), 0, "", "cannot record the lock's holder: " + ErrnoText());
+  }
+}
+
+/// Removes the temporaries (NAME.tmp.PID) a killed pdw left beside the run files. Only pdw's own
+/// names are touched; the caller holds the lock, so no live pdw is writing them.
+void CleanTemporaries(const std::string& dir) {
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    for (const char* file : {kConfigFile, kIndividualsFile, kGenerationsFile, kChampionFile, kCheckpointFile}) {
+      const std::string prefix = std::string(file) + ".tmp.";
+      if (name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0 &&
+          name.find_first_not_of("0123456789", prefix.size()) == std::string::npos && e.is_regular_file()) {
+        fs::remove(e.path(), ec);
+      }
+    }
+  }
+}
+
+bool SameDirectory(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  return fs::equivalent(a, b, ec);
+}
+
+/// The checks of one checkpoint, each naming the checkpoint and the key.
+class CheckpointReader {
+ public:
+  CheckpointReader(std::string path, const Config& config) : path_(std::move(path)), config_(config) {}
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+    ThrowInputError(path_, 0, key, what + "; the run was left untouched");
+  }
+
+  const json& Need(const json& obj, const std::string& where, const char* key) const {
+    if (!obj.contains(key)) Fail(where + key, "missing");
+    return obj.at(key);
+  }
+
+  std::int64_t Whole(const json& obj, const std::string& where, const char* key, std::int64_t lo, std::int64_t hi) const {
+    const json& v = Need(obj, where, key);
+    if (!v.is_number_integer() || v.get<std::int64_t>() < lo || v.get<std::int64_t>() > hi ||
+        (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))) {
+      Fail(where + key, "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+    return v.get<std::int64_t>();
+  }
+
+  void ExactKeys(const json& obj, const std::string& where, std::initializer_list<const char*> keys) const {
+    if (!obj.is_object()) Fail(where, "must be an object");
+    for (const char* k : keys) Need(obj, where + ".", k);
+    for (const auto& [key, value] : obj.items()) {
+      bool known = false;
+      for (const char* k : keys) known = known || key == k;
+      if (!known) Fail(where + "." + key, "unknown key");
+    }
+  }
+
+  const std::string& path() const { return path_; }
+  const Config& config() const { return config_; }
+
+ private:
+  std::string path_;
+  const Config& config_;
+};
+
 }  // namespace
 
-std::string IndividualsHeader() {
-  std::string h = "generation,id,origin,parent1,parent2";
-  for (const GeneInfo& g : kGenes) h += "," + std::string(g.name);
-  h += ",steps,distance,lifetime,avg_hip,avg_roll,froude,flight_time,energy_initial,energy_final,energy_max_rise,"
-       "fitness,death_reason,reused,limit_cycle_period,limit_cycle_error\n";
-  return h;
+RunLock& RunLock::operator=(RunLock&& o) noexcept {
+  if (this != &o) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = o.fd_;
+    o.fd_ = -1;
+  }
+  return *this;
 }
 
-std::string GenerationsHeader() {
-  return "generation,evaluated,reused,fitness_max,fitness_mean,fitness_median,fitness_min,steps_max,steps_mean,"
-         "best_id,distinct_genomes,wall_time\n";
+RunLock::~RunLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the flock
 }
+
+std::string ConfigHash(const Config& config) { return Hex(Fnv1a(ToYaml(config))); }
+
+std::string IndividualsHeader() { return CsvHeader(IndividualColumns()); }
+std::string GenerationsHeader() { return CsvHeader(GenerationColumns()); }
 
 RunDirectory RunDirectory::Create(const std::string& dir, const Config& config) {
   RunDirectory run(dir);
+  const std::string yaml = ToYaml(config);
+  // What pdw writes, pdw must read: refuse now a config whose resolved form would not read back
+  // (else --resume and pdw report would refuse this run's own config.yaml).
+  try {
+    if (ToYaml(ParseConfig(yaml, run.Path(kConfigFile))) != yaml) {
+      ThrowInputError(config.source, 0, "--config", "its resolved form does not read back to the same config");
+    }
+  } catch (const InputError& e) {
+    ThrowInputError(config.source, 0, "--config", std::string("pdw could not read back the config it would write: ") + e.what());
+  }
   std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) ThrowInputError(dir, 0, "--out", "exists and is not a directory");
+  if (!config.source.empty() && fs::is_regular_file(config.source, ec)) {
+    fs::path parent = fs::path(config.source).parent_path();
+    if (parent.empty()) parent = ".";
+    if (fs::is_directory(dir, ec) && SameDirectory(parent, dir)) {
+      ThrowInputError(config.source, 0, "--config",
+                      "is inside --out " + dir + ", where pdw writes its own " + kConfigFile +
+                          "; keep the config elsewhere or choose another --out");
+    }
+  }
   fs::create_directories(dir, ec);
   if (ec) ThrowInputError(dir, 0, "--out", "cannot create the run directory: " + ec.message());
-  // NOTE: only a checkpoint makes a run. Files without one are a run killed before its first
-  // generation was complete: nothing in them is kept, so it starts afresh (with or without --resume).
-  if (fs::exists(run.Path(kCheckpoint))) {
-    ThrowInputError(run.Path(kCheckpoint), 0, "--out",
+  if (!fs::exists(run.Path(kMark))) {
+    // NOTE: only a directory pdw started (and marked) is ever written into again; anything else
+    // non-empty may be the user's and is refused, even with --resume.
+    if (fs::directory_iterator(dir, ec) != fs::directory_iterator()) {
+      ThrowInputError(dir, 0, "--out",
+                      "holds files but was not started by pdw evolve (no " + std::string(kMark) +
+                          "); give a new or empty directory");
+    }
+  }
+  run.lock_ = Lock(dir);
+  if (fs::exists(run.Path(kCheckpointFile))) {
+    ThrowInputError(run.Path(kCheckpointFile), 0, "--out",
                     "the directory already holds a run; use --resume to continue it or choose another --out");
   }
-  run.config_yaml_ = ToYaml(config);
-  WriteFileAtomically(run.Path(kConfig), run.config_yaml_);
-  WriteFileAtomically(run.Path(kIndividuals), IndividualsHeader());
-  WriteFileAtomically(run.Path(kGenerations), GenerationsHeader());
+  // A marked directory without a checkpoint is a run killed during its first generation: nothing in
+  // it is kept, so it starts afresh.
+  CleanTemporaries(dir);
+  run.config_hash_ = Hex(Fnv1a(yaml));
+  run.seed_ = config.evolution.seed;
+  WriteFileAtomically(run.Path(kConfigFile), yaml);
+  WriteFileAtomically(run.Path(kIndividualsFile), IndividualsHeader());
+  WriteFileAtomically(run.Path(kGenerationsFile), GenerationsHeader());
+  RecordHolder(run.lock_);
   return run;
 }
 
 RunDirectory RunDirectory::Resume(const std::string& dir, const Config& config, RunState& state) {
   RunDirectory run(dir);
-  const std::string cp = run.Path(kCheckpoint);
-  std::ifstream in(cp);
-  if (!in) ThrowInputError(cp, 0, "--resume", "no checkpoint: nothing to resume in " + dir);
-  std::stringstream text;
-  text << in.rdbuf();
-  json j;
+  const std::string cp = run.Path(kCheckpointFile);
+  if (!fs::is_regular_file(cp)) ThrowInputError(cp, 0, "--resume", "no checkpoint: nothing to resume in " + dir);
+  // Lock before reading, so that no other pdw changes the files under the checks. A run of an older
+  // pdw has no mark: it is made here and taken away again if the run is refused.
+  const bool had_mark = fs::exists(run.Path(kMark));
+  run.lock_ = Lock(dir);
   try {
-    j = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    ThrowInputError(cp, 0, "", std::string("damaged checkpoint (not JSON); the run was left untouched: ") + e.what());
-  }
-  try {
-    const std::string body = j.at("state").dump();
-    if (j.at("checksum").get<std::uint64_t>() != Checksum(body)) {
-      ThrowInputError(cp, 0, "checksum", "damaged checkpoint (checksum mismatch); the run was left untouched");
+    const CheckpointReader r(cp, config);
+    const std::string text = ReadSmallFile(cp, kMaxCheckpointBytes, "the checkpoint");
+    json j;
+    try {
+      j = json::parse(text);
+    } catch (const json::parse_error& e) {
+      r.Fail("", std::string("damaged checkpoint (not JSON): ") + e.what());
     }
+    if (!j.is_object()) r.Fail("", "damaged checkpoint (not a JSON object)");
+    if (!j.contains("format") || j.at("format") != "pdw-checkpoint") r.Fail("format", "not a pdw checkpoint");
+    if (!j.contains("version") || j.at("version") != kCheckpointVersion) {
+      r.Fail("version", (j.contains("version") ? j.at("version").dump() : std::string("none")) +
+                            ": this pdw resumes checkpoints of version " + std::to_string(kCheckpointVersion));
+    }
+    r.ExactKeys(j, "", {"format", "version", "checksum", "state"});
     const json& s = j.at("state");
-    run.config_yaml_ = s.at("config").get<std::string>();
-    if (run.config_yaml_ != ToYaml(config)) {
+    if (!j.at("checksum").is_number_unsigned() || j.at("checksum").get<std::uint64_t>() != Fnv1a(s.dump())) {
+      r.Fail("checksum", "damaged checkpoint (checksum mismatch)");
+    }
+    r.ExactKeys(s, "state", {"run", "generation", "next_id", "finished", "stop_reason", "individuals_bytes",
+                             "generations_bytes", "champion", "champion_generation", "algorithm",
+                             "algorithm_version", "algorithm_state"});
+    // Bound to its run: the config it was made with (as on file and as given) and the seed.
+    const json& bind = s.at("run");
+    r.ExactKeys(bind, "state.run", {"config_hash", "seed"});
+    const std::string on_file = Hex(Fnv1a(ReadSmallFile(run.Path(kConfigFile), 1u << 20, "the run's config")));
+    if (bind.at("config_hash") != on_file) {
+      ThrowInputError(run.Path(kConfigFile), 0, "",
+                      "changed since the run began (its hash is not the checkpoint's), or the checkpoint is "
+                      "another run's; the run was left untouched");
+    }
+    if (bind.at("config_hash") != ConfigHash(config)) {
       ThrowInputError(config.source, 0, "--config",
-                      "differs from the run's own config (" + run.Path(kConfig) +
+                      "differs from the run's own config (" + run.Path(kConfigFile) +
                           "); resume with that config and seed, or start a new run");
     }
-    state.generation = s.at("generation").get<int>();
-    state.next_id = s.at("next_id").get<std::int64_t>();
+    if (!bind.at("seed").is_number_unsigned() || bind.at("seed").get<std::uint64_t>() != config.evolution.seed) {
+      r.Fail("state.run.seed", "is not the run's seed " + std::to_string(config.evolution.seed));
+    }
+
+    const EvolutionDef& e = config.evolution;
+    const std::int64_t p = e.population;
+    state.generation = static_cast<int>(r.Whole(s, "state.", "generation", 0, e.generations - 1));
+    const std::int64_t g = state.generation;
+    state.next_id = r.Whole(s, "state.", "next_id", 0, std::numeric_limits<std::int64_t>::max());
+    if (state.next_id != (g + 1) * p) {
+      r.Fail("state.next_id", std::to_string(state.next_id) + " is not (generation + 1) x population = " +
+                                  std::to_string((g + 1) * p));
+    }
+    if (!s.at("finished").is_boolean() || !s.at("stop_reason").is_string()) {
+      r.Fail("state.finished", "finished must be true or false and stop_reason a string");
+    }
     state.finished = s.at("finished").get<bool>();
     state.stop_reason = s.at("stop_reason").get<std::string>();
-    state.population.clear();
-    for (const json& ind : s.at("population")) state.population.push_back(IndividualFromJson(ind));
-    if (s.contains("champion")) {
-      state.champion = IndividualFromJson(s.at("champion"));
-      state.champion_generation = s.at("champion_generation").get<int>();
+    static const std::set<std::string> kReasons = {"", "generations", "target_fitness", "target_steps"};
+    if (!kReasons.count(state.stop_reason) || state.finished == state.stop_reason.empty() ||
+        (state.stop_reason == "generations") != (g == e.generations - 1)) {
+      r.Fail("state.stop_reason", "'" + state.stop_reason + "' does not fit generation " + std::to_string(g) +
+                                      " of " + std::to_string(e.generations));
     }
-    const auto ind_size = s.at("individuals_bytes").get<std::uintmax_t>();
-    const auto gen_size = s.at("generations_bytes").get<std::uintmax_t>();
-    if (SizeOf(run.Path(kIndividuals)) < ind_size || SizeOf(run.Path(kGenerations)) < gen_size) {
+    state.champion_generation = static_cast<int>(r.Whole(s, "state.", "champion_generation", 0, g));
+    state.champion = IndividualFromJson(s.at("champion"), config, state.next_id, cp, "state.champion");
+    if (state.champion->id / p != state.champion_generation) {
+      r.Fail("state.champion.id", "is not an id of generation " + std::to_string(state.champion_generation));
+    }
+    if (!s.at("algorithm").is_string()) r.Fail("state.algorithm", "must be a string");
+    state.algorithm = s.at("algorithm").get<std::string>();
+    const AlgorithmCodec* codec = FindAlgorithmCodec(state.algorithm);
+    if (!codec) r.Fail("state.algorithm", "'" + state.algorithm + "' is not an algorithm this pdw knows");
+    if (s.at("algorithm_version") != codec->version) {
+      r.Fail("state.algorithm_version", "this pdw reads version " + std::to_string(codec->version) + " of the " +
+                                            state.algorithm + "'s state");
+    }
+    codec->load(s.at("algorithm_state"), config, cp, state);
+
+    // The CSVs: as long as the checkpoint says, ending at a row's end, holding exactly the rows of
+    // generations 0..g, whose last generation and champion are the checkpoint's.
+    const std::string ind_path = run.Path(kIndividualsFile), gen_path = run.Path(kGenerationsFile);
+    const auto max_bytes = static_cast<std::int64_t>(std::numeric_limits<std::int64_t>::max());
+    const auto ind_size = static_cast<std::uintmax_t>(r.Whole(s, "state.", "individuals_bytes", 1, max_bytes));
+    const auto gen_size = static_cast<std::uintmax_t>(r.Whole(s, "state.", "generations_bytes", 1, max_bytes));
+    if (SizeOf(ind_path) < ind_size || SizeOf(gen_path) < gen_size) {
       ThrowInputError(dir, 0, "", "damaged run: a CSV is shorter than its checkpoint says; the run was left untouched");
     }
+    const auto& icols = IndividualColumns();
+    const std::size_t c_gen = ColumnIndex(icols, "generation"), c_id = ColumnIndex(icols, "id"),
+                      c_fit = ColumnIndex(icols, "fitness");
+    std::int64_t rows = 0;
+    ReadRunCsv(ind_path, icols, [&](const CsvRecord& row) {
+      if (row.values[c_gen] != double(rows / p) || row.values[c_id] != double(rows)) {
+        CsvFail(ind_path, row, "id", "row " + std::to_string(rows + 1) + " should be individual " + std::to_string(rows) +
+                                         " of generation " + std::to_string(rows / p) + "; the run was left untouched");
+      }
+      const Individual* expect = nullptr;
+      if (rows >= g * p && rows - g * p < static_cast<std::int64_t>(state.population.size())) {
+        expect = &state.population[static_cast<std::size_t>(rows - g * p)];
+      }
+      if (rows == state.champion->id) expect = &*state.champion;
+      if (expect && row.values[c_fit] != expect->result.fitness) {
+        CsvFail(ind_path, row, "fitness", "is not the checkpoint's; the checkpoint belongs to another run");
+      }
+      ++rows;
+    }, ind_size);
+    if (rows != (g + 1) * p) {
+      ThrowInputError(ind_path, 0, "", std::to_string(rows) + " rows within the checkpoint's size; generations 0.." +
+                                           std::to_string(g) + " have " + std::to_string((g + 1) * p) +
+                                           "; the run was left untouched");
+    }
+    const std::size_t c_ggen = ColumnIndex(GenerationColumns(), "generation");
+    std::int64_t gens = 0;
+    ReadRunCsv(gen_path, GenerationColumns(), [&](const CsvRecord& row) {
+      if (row.values[c_ggen] != double(gens)) {
+        CsvFail(gen_path, row, "generation", "should be " + std::to_string(gens) + "; the run was left untouched");
+      }
+      ++gens;
+    }, gen_size);
+    if (gens != g + 1) {
+      ThrowInputError(gen_path, 0, "", std::to_string(gens) + " rows within the checkpoint's size, not " +
+                                           std::to_string(g + 1) + "; the run was left untouched");
+    }
+    run.config_hash_ = ConfigHash(config);
+    run.seed_ = config.evolution.seed;
+
+    // Every check passed: from here on the run is changed.
+    CleanTemporaries(dir);
     // Rows written after this checkpoint belong to a generation that will be redone.
-    fs::resize_file(run.Path(kIndividuals), ind_size);
-    fs::resize_file(run.Path(kGenerations), gen_size);
-  } catch (const json::exception& e) {
-    ThrowInputError(cp, 0, "", std::string("damaged checkpoint; the run was left untouched: ") + e.what());
+    fs::resize_file(ind_path, ind_size);
+    fs::resize_file(gen_path, gen_size);
+    RecordHolder(run.lock_);
+  } catch (...) {
+    std::error_code ec;
+    if (!had_mark) fs::remove(run.Path(kMark), ec);
+    throw;
   }
   return run;
 }
 
 void RunDirectory::WriteGeneration(const Population& pop, const GenerationSummary& summary, const RunState& state) {
   std::string rows;
-  for (const Individual& ind : pop) rows += IndividualRow(summary.generation, ind);
-  AppendDurably(Path(kIndividuals), rows);
-  AppendDurably(Path(kGenerations), GenerationRow(pop, summary));
-  if (state.champion) {
-    json champ = {{"description", "champion of the run in this directory"},
-                  {"genes", GenesToJson(state.champion->genome)},
-                  {"result", ToJson(state.champion->result)},
-                  {"origin", {{"id", state.champion->id}, {"generation", state.champion_generation}}}};
-    WriteFileAtomically(Path(kChampion), champ.dump(2) + "\n");
-  }
+  for (const Individual& ind : pop) rows += CsvRow(IndividualColumns(), IndividualSource{summary.generation, ind});
+  AppendDurably(Path(kIndividualsFile), rows);
+  AppendDurably(Path(kGenerationsFile), CsvRow(GenerationColumns(), SummarizeGeneration(pop, summary)));
+  if (state.champion) WriteFileAtomically(Path(kChampionFile), ChampionText(*state.champion, state.champion_generation));
   WriteCheckpoint(state);
 }
 
 void RunDirectory::WriteCheckpoint(const RunState& state) {
-  json pop = json::array();
-  for (const Individual& ind : state.population) pop.push_back(IndividualToJson(ind));
-  json s = {{"config", config_yaml_},
+  const AlgorithmCodec* codec = FindAlgorithmCodec(state.algorithm);
+  assert(codec && state.champion);
+  json s = {{"run", {{"config_hash", config_hash_}, {"seed", seed_}}},
             {"generation", state.generation},
             {"next_id", state.next_id},
             {"finished", state.finished},
             {"stop_reason", state.stop_reason},
-            {"population", pop},
-            {"individuals_bytes", SizeOf(Path(kIndividuals))},
-            {"generations_bytes", SizeOf(Path(kGenerations))}};
-  if (state.champion) {
-    s["champion"] = IndividualToJson(*state.champion);
-    s["champion_generation"] = state.champion_generation;
-  }
+            {"individuals_bytes", SizeOf(Path(kIndividualsFile))},
+            {"generations_bytes", SizeOf(Path(kGenerationsFile))},
+            {"champion", IndividualToJson(*state.champion)},
+            {"champion_generation", state.champion_generation},
+            {"algorithm", state.algorithm},
+            {"algorithm_version", codec->version},
+            {"algorithm_state", codec->save(state)}};
   const std::string body = s.dump();
-  const json j = {{"format", "pdw-checkpoint"}, {"version", 1}, {"checksum", Checksum(body)}, {"state", s}};
-  WriteFileAtomically(Path(kCheckpoint), j.dump() + "\n");
+  const json j = {{"format", "pdw-checkpoint"}, {"version", kCheckpointVersion}, {"checksum", Fnv1a(body)}, {"state", s}};
+  WriteFileAtomically(Path(kCheckpointFile), j.dump() + "\n");
 }
 
 }  // namespace pdw

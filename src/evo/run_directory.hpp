@@ -1,8 +1,9 @@
 #pragma once
 // A run directory: everything a researcher needs, written every generation (docs/run_directory.md).
+//   .pdw-run          pdw's mark: this directory was started by pdw evolve; its lock (flock)
 //   config.yaml       the resolved config (every default filled in) and the seed
-//   individuals.csv   one row per individual per generation
-//   generations.csv   one row per generation
+//   individuals.csv   one row per individual per generation (evo/run_format.hpp)
+//   generations.csv   one row per generation (evo/run_format.hpp)
 //   champion.json     the best genome so far with its result (a genome file for pdw simulate)
 //   checkpoint.json   the state after the last complete generation, written atomically
 // Order per generation: append the CSV rows (fsync), then champion.json, then checkpoint.json, which
@@ -16,6 +17,7 @@
 #include "core/config.hpp"
 #include "evo/evaluator.hpp"
 #include "evo/population.hpp"
+#include "evo/run_format.hpp"
 
 namespace pdw {
 
@@ -23,25 +25,48 @@ namespace pdw {
 struct RunState {
   int generation = -1;         ///< last complete generation (-1: none yet)
   std::int64_t next_id = 0;
-  Population population;       ///< evaluated population of `generation`
+  std::string algorithm = "ga";  ///< the search algorithm whose state this is (evo/algorithm_state.hpp)
+  Population population;       ///< the GA's state: the evaluated population of `generation`
   std::optional<Individual> champion;
   int champion_generation = -1;
   bool finished = false;
   std::string stop_reason;     ///< why it finished: generations, target_fitness, target_steps
 };
 
-struct GenerationSummary {
-  int generation = 0;
-  EvaluationCounts counts;
-  double wall_time = 0;  ///< seconds spent on this generation (the one column that is not reproducible)
+/// The checkpoint's format version; a checkpoint of another version is refused.
+inline constexpr int kCheckpointVersion = 2;
+
+/// The identity of a resolved config: FNV-1a of ToYaml(config), 16 hex digits.
+std::string ConfigHash(const Config& config);
+
+/// An exclusive advisory lock (flock) on a run directory's mark file, held for the owner's life and
+/// released by the kernel if the process dies. Move-only.
+class RunLock {
+ public:
+  RunLock() = default;
+  explicit RunLock(int fd) : fd_(fd) {}
+  RunLock(RunLock&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
+  RunLock& operator=(RunLock&& o) noexcept;
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+  ~RunLock();
+  int fd() const { return fd_; }
+
+ private:
+  int fd_ = -1;
 };
 
 class RunDirectory {
  public:
-  /// Creates a new run in `dir` (made if missing). Refuses (InputError) if it already holds a run.
+  /// Creates a new run in `dir` (made if missing) and locks it. Refuses (InputError, nothing written)
+  /// a directory that holds a run, holds files but no mark of pdw's, is locked by another pdw, or
+  /// holds the --config file (config.source). A marked directory without a checkpoint (a run killed
+  /// before its first generation) is started afresh.
   static RunDirectory Create(const std::string& dir, const Config& config);
-  /// Opens an existing run to resume it. Refuses if the checkpoint is missing or damaged, or if
-  /// `config` resolves differently from the run's own; nothing is written before these checks pass.
+  /// Opens an existing run to resume it and locks it. The checkpoint is evidence, not trust: its
+  /// format, version, checksum, binding to the run (config hash, seed), every field against the
+  /// config and the CSV files are checked, and anything that does not match is refused with
+  /// InputError before a byte is changed.
   static RunDirectory Resume(const std::string& dir, const Config& config, RunState& state);
 
   /// Records one complete, evaluated generation and checkpoints `state` (already updated by the caller).
@@ -54,10 +79,12 @@ class RunDirectory {
   std::string Path(const char* name) const { return dir_ + "/" + name; }
   void WriteCheckpoint(const RunState& state);
   std::string dir_;
-  std::string config_yaml_;
+  std::string config_hash_;
+  std::uint64_t seed_ = 0;
+  RunLock lock_;
 };
 
-/// The individuals.csv header (gene columns from the gene table).
+/// The individuals.csv header (the column table's names).
 std::string IndividualsHeader();
 /// The generations.csv header.
 std::string GenerationsHeader();

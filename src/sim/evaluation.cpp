@@ -7,17 +7,8 @@
 namespace pdw {
 
 std::string_view ToString(DeathReason r) {
-  switch (r) {
-    case DeathReason::kTimeout: return "timeout";
-    case DeathReason::kTorsoContact: return "hip_touched";
-    case DeathReason::kUpperLegContact: return "upper_leg_touched";
-    case DeathReason::kArmContact: return "arm_touched";
-    case DeathReason::kLegAboveTorso: return "leg_above_torso";
-    case DeathReason::kStalled: return "stalled";
-    case DeathReason::kNonFinite: return "non_finite";
-    case DeathReason::kExploded: return "exploded";
-  }
-  return "unknown";
+  const auto i = static_cast<std::size_t>(r);
+  return i < kDeathReasonNames.size() ? kDeathReasonNames[i] : "unknown";
 }
 
 double CycleReward(const LimitCycle& c, double scale) {

@@ -2,6 +2,8 @@
 // What one life on the incline produced: the paper's metrics, the fitness, why it ended, and the
 // energy budget. A fall or a divergence is an outcome recorded here, never an exception.
 
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <string_view>
 
@@ -22,6 +24,14 @@ enum class DeathReason {
   kNonFinite,       ///< the state turned NaN or infinite: a numerical failure, never a walk
   kExploded,        ///< a body exceeded simulation.speed_limit: a numerical failure, never a walk
 };
+
+/// The file names of the causes of death, indexed by DeathReason: the one list that individuals.csv,
+/// champion.json, checkpoints and the report's figures use.
+inline constexpr std::array<std::string_view, 8> kDeathReasonNames = {
+    "timeout", "hip_touched", "upper_leg_touched", "arm_touched",
+    "leg_above_torso", "stalled", "non_finite", "exploded"};
+static_assert(kDeathReasonNames.size() == static_cast<std::size_t>(DeathReason::kExploded) + 1,
+              "one name per DeathReason");
 
 std::string_view ToString(DeathReason r);
 /// True for the two numerical failures, whose fitness is forced to zero.

@@ -1,0 +1,176 @@
+#include "evo/algorithm_state.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+#include <nlohmann/json.hpp>
+
+#include "core/input_error.hpp"
+#include "evo/run_directory.hpp"
+#include "evo/run_format.hpp"
+
+namespace pdw {
+namespace {
+
+using nlohmann::json;
+
+// ---- the GA: its whole state is the evaluated population of the last generation ----
+
+json GaSave(const RunState& state) {
+  json pop = json::array();
+  for (const Individual& ind : state.population) pop.push_back(IndividualToJson(ind));
+  return {{"population", pop}};
+}
+
+void GaLoad(const json& j, const Config& config, const std::string& source, RunState& state) {
+  const std::string key = "state.algorithm_state";
+  if (!j.is_object() || !j.contains("population") || !j.at("population").is_array() || j.size() != 1) {
+    ThrowInputError(source, 0, key, "must be {\"population\": [...]} for the ga");
+  }
+  const json& pop = j.at("population");
+  const auto p = static_cast<std::size_t>(config.evolution.population);
+  if (pop.size() != p) {
+    ThrowInputError(source, 0, key + ".population",
+                    std::to_string(pop.size()) + " individuals; the run's population is " + std::to_string(p));
+  }
+  state.population.clear();
+  // Generation g holds ids [g P, (g + 1) P) in order: survivors are given new ids, as offspring are.
+  const std::int64_t first = static_cast<std::int64_t>(state.generation) * static_cast<std::int64_t>(p);
+  for (std::size_t i = 0; i < p; ++i) {
+    const std::string k = key + ".population[" + std::to_string(i) + "]";
+    Individual ind = IndividualFromJson(pop[i], config, state.next_id, source, k);
+    if (ind.id != first + static_cast<std::int64_t>(i)) {
+      ThrowInputError(source, 0, k + ".id",
+                      std::to_string(ind.id) + " is not this generation's id " + std::to_string(first + std::int64_t(i)));
+    }
+    state.population.push_back(std::move(ind));
+  }
+}
+
+constexpr AlgorithmCodec kGa{"ga", 1, GaSave, GaLoad};
+
+// The algorithms this pdw can resume. NOTE: a new algorithm adds one line here.
+constexpr std::array<const AlgorithmCodec*, 1> kAlgorithms = {&kGa};
+
+}  // namespace
+
+const AlgorithmCodec* FindAlgorithmCodec(std::string_view name) {
+  for (const AlgorithmCodec* c : kAlgorithms) {
+    if (c->name == name) return c;
+  }
+  return nullptr;
+}
+
+namespace {
+
+// The result's real-valued metrics. JSON has no NaN or infinity (nlohmann writes null), so a
+// checkpoint writes a non-finite metric as its text ("nan", "-inf", ...) and reads it back to the
+// value it was: a resumed run then writes the same rows as one never interrupted.
+struct MetricField {
+  const char* pointer;
+  double& (*field)(Evaluation&);
+};
+constexpr std::array<MetricField, 10> kMetrics = {{
+    {"/distance", [](Evaluation& e) -> double& { return e.distance; }},
+    {"/lifetime", [](Evaluation& e) -> double& { return e.lifetime; }},
+    {"/avg_hip", [](Evaluation& e) -> double& { return e.avg_hip; }},
+    {"/avg_roll", [](Evaluation& e) -> double& { return e.avg_roll; }},
+    {"/froude", [](Evaluation& e) -> double& { return e.froude; }},
+    {"/flight_time", [](Evaluation& e) -> double& { return e.flight_time; }},
+    {"/fitness", [](Evaluation& e) -> double& { return e.fitness; }},
+    {"/energy/initial", [](Evaluation& e) -> double& { return e.energy.initial; }},
+    {"/energy/final", [](Evaluation& e) -> double& { return e.energy.final; }},
+    {"/energy/max_rise", [](Evaluation& e) -> double& { return e.energy.max_rise; }},
+}};
+
+json ResultToJson(Evaluation e) {
+  json j = ToJson(e);
+  for (const MetricField& m : kMetrics) {
+    const double v = m.field(e);
+    if (!std::isfinite(v)) j[json::json_pointer(m.pointer)] = FormatNumber(v);
+  }
+  return j;
+}
+
+Evaluation ResultFromJson(json j) {
+  std::array<std::optional<double>, kMetrics.size()> non_finite;
+  for (std::size_t i = 0; i < kMetrics.size(); ++i) {
+    const json::json_pointer p(kMetrics[i].pointer);
+    if (!j.contains(p) || !j[p].is_string()) continue;
+    const std::string text = j[p].get<std::string>();
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || std::isfinite(v)) throw json::other_error::create(501, "not a non-finite number", &j);
+    non_finite[i] = v;
+    j[p] = 0.0;
+  }
+  Evaluation e = EvaluationFromJson(j);
+  for (std::size_t i = 0; i < kMetrics.size(); ++i) {
+    if (non_finite[i]) kMetrics[i].field(e) = *non_finite[i];
+  }
+  return e;
+}
+
+}  // namespace
+
+json IndividualToJson(const Individual& ind) {
+  json genes = json::array();
+  for (double v : ind.genome.values) genes.push_back(v);
+  return {{"id", ind.id}, {"origin", std::string(ToString(ind.origin))}, {"parent1", ind.parent1},
+          {"parent2", ind.parent2}, {"genes", genes}, {"result", ResultToJson(ind.result)}, {"reused", ind.reused}};
+}
+
+Individual IndividualFromJson(const json& j, const Config& config, std::int64_t max_id, const std::string& source,
+                              const std::string& key) {
+  auto fail = [&](const std::string& field, const std::string& what) -> void {
+    ThrowInputError(source, 0, key + (field.empty() ? "" : "." + field), what);
+  };
+  if (!j.is_object() || j.size() != 7) fail("", "must be an individual as pdw writes it (7 keys)");
+  for (const char* k : {"id", "origin", "parent1", "parent2", "genes", "result", "reused"}) {
+    if (!j.contains(k)) fail(k, "missing");
+  }
+  auto whole = [&](const char* field, std::int64_t lo) {
+    const json& v = j.at(field);
+    if (!v.is_number_integer() || v.get<std::int64_t>() < lo || v.get<std::int64_t>() >= max_id) {
+      fail(field, "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(max_id) + ")");
+    }
+    return v.get<std::int64_t>();
+  };
+  Individual ind;
+  ind.id = whole("id", 0);
+  ind.parent1 = whole("parent1", -1);
+  ind.parent2 = whole("parent2", -1);
+  const json& origin = j.at("origin");
+  bool known = false;
+  for (std::size_t i = 0; i < OriginNames().size(); ++i) {
+    if (origin.is_string() && origin.get<std::string>() == OriginNames()[i]) {
+      ind.origin = static_cast<Origin>(i);
+      known = true;
+    }
+  }
+  if (!known) fail("origin", "must be one of: initial, survivor, offspring");
+  const json& genes = j.at("genes");
+  if (!genes.is_array() || genes.size() != kGeneCount) fail("genes", "must be " + std::to_string(kGeneCount) + " numbers");
+  for (std::size_t g = 0; g < kGeneCount; ++g) {
+    const GeneBounds& b = config.genes[g];
+    const double x = genes[g].is_number() ? genes[g].get<double>() : std::nan("");
+    if (!(x >= b.min && x <= b.max)) {
+      fail("genes[" + std::to_string(g) + "]", std::string(kGenes[g].name) + " must be a number in the run's range " +
+                                                   RangeText(b.min, b.max, std::string(kGenes[g].unit)));
+    }
+    ind.genome.values[g] = x;
+  }
+  try {
+    ind.result = ResultFromJson(j.at("result"));
+  } catch (const json::exception&) {
+    fail("result", "is not a result as pdw writes it");
+  }
+  if (ind.result.steps < 0 || !std::isfinite(ind.result.fitness)) fail("result", "steps below 0 or a non-finite fitness");
+  if (!j.at("reused").is_boolean()) fail("reused", "must be true or false");
+  ind.reused = j.at("reused").get<bool>();
+  ind.evaluated = true;
+  return ind;
+}
+
+}  // namespace pdw
