@@ -18,6 +18,8 @@ add_executable(core_tests
   cli/simulate_command_test.cpp
   evo/operators_test.cpp
   evo/evolution_test.cpp
+  evo/run_format_test.cpp
+  evo/run_directory_test.cpp
 )
 target_link_libraries(core_tests PRIVATE pdw::core GTest::gtest pdw_options)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -155,7 +155,8 @@ Individual IndividualFromJson(const json& j, const Config& config, std::int64_t 
   for (std::size_t g = 0; g < kGeneCount; ++g) {
     const GeneBounds& b = config.genes[g];
     const double x = genes[g].is_number() ? genes[g].get<double>() : std::nan("");
-    if (!(x >= b.min && x <= b.max)) {
+    // A gene that does not evolve holds its fixed value, which a config may put outside the range.
+    if (!(x >= b.min && x <= b.max) && !(x == b.fixed)) {
       fail("genes[" + std::to_string(g) + "]", std::string(kGenes[g].name) + " must be a number in the run's range " +
                                                    RangeText(b.min, b.max, std::string(kGenes[g].unit)));
     }

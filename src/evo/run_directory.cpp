@@ -178,23 +178,31 @@ RunLock::~RunLock() {
   if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the flock
 }
 
-std::string ConfigHash(const Config& config) { return Hex(Fnv1a(ToYaml(config))); }
+std::string RunConfigText(const Config& config) {
+  // NOTE: what pdw writes, pdw must read. The resolved YAML is read back and written again: where
+  // reading it changes a value (a fixed gene outside its default range widens that range), the run's
+  // config.yaml is the form that reads back to itself, so --resume and pdw report accept it. A config
+  // that never settles is refused before anything is written.
+  const std::string once = ToYaml(config);
+  std::string twice, thrice;
+  try {
+    twice = ToYaml(ParseConfig(once, "the resolved config"));
+    thrice = ToYaml(ParseConfig(twice, "the resolved config"));
+  } catch (const InputError& e) {
+    ThrowInputError(config.source, 0, "--config", std::string("pdw could not read back its resolved form: ") + e.what());
+  }
+  if (twice != thrice) ThrowInputError(config.source, 0, "--config", "its resolved form does not read back to itself");
+  return twice;
+}
+
+std::string ConfigHash(const Config& config) { return Hex(Fnv1a(RunConfigText(config))); }
 
 std::string IndividualsHeader() { return CsvHeader(IndividualColumns()); }
 std::string GenerationsHeader() { return CsvHeader(GenerationColumns()); }
 
 RunDirectory RunDirectory::Create(const std::string& dir, const Config& config) {
   RunDirectory run(dir);
-  const std::string yaml = ToYaml(config);
-  // What pdw writes, pdw must read: refuse now a config whose resolved form would not read back
-  // (else --resume and pdw report would refuse this run's own config.yaml).
-  try {
-    if (ToYaml(ParseConfig(yaml, run.Path(kConfigFile))) != yaml) {
-      ThrowInputError(config.source, 0, "--config", "its resolved form does not read back to the same config");
-    }
-  } catch (const InputError& e) {
-    ThrowInputError(config.source, 0, "--config", std::string("pdw could not read back the config it would write: ") + e.what());
-  }
+  const std::string yaml = RunConfigText(config);
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) ThrowInputError(dir, 0, "--out", "exists and is not a directory");
   if (!config.source.empty() && fs::is_regular_file(config.source, ec)) {
@@ -336,13 +344,14 @@ RunDirectory RunDirectory::Resume(const std::string& dir, const Config& config, 
         CsvFail(ind_path, row, "id", "row " + std::to_string(rows + 1) + " should be individual " + std::to_string(rows) +
                                          " of generation " + std::to_string(rows / p) + "; the run was left untouched");
       }
-      const Individual* expect = nullptr;
-      if (rows >= g * p && rows - g * p < static_cast<std::int64_t>(state.population.size())) {
-        expect = &state.population[static_cast<std::size_t>(rows - g * p)];
-      }
-      if (rows == state.champion->id) expect = &*state.champion;
-      if (expect && row.values[c_fit] != expect->result.fitness) {
-        CsvFail(ind_path, row, "fitness", "is not the checkpoint's; the checkpoint belongs to another run");
+      for (const Individual* expect :
+           {rows >= g * p && rows - g * p < static_cast<std::int64_t>(state.population.size())
+                ? &state.population[static_cast<std::size_t>(rows - g * p)]
+                : nullptr,
+            rows == state.champion->id ? &*state.champion : nullptr}) {
+        if (expect && row.values[c_fit] != expect->result.fitness) {
+          CsvFail(ind_path, row, "fitness", "is not the checkpoint's; the checkpoint belongs to another run");
+        }
       }
       ++rows;
     }, ind_size);

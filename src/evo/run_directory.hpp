@@ -36,7 +36,10 @@ struct RunState {
 /// The checkpoint's format version; a checkpoint of another version is refused.
 inline constexpr int kCheckpointVersion = 2;
 
-/// The identity of a resolved config: FNV-1a of ToYaml(config), 16 hex digits.
+/// The run's config.yaml for `config`: the resolved YAML in the form that reads back to itself
+/// (ToYaml(ParseConfig(text)) == text). Throws InputError if there is none.
+std::string RunConfigText(const Config& config);
+/// The identity of a resolved config: FNV-1a of RunConfigText(config), 16 hex digits.
 std::string ConfigHash(const Config& config);
 
 /// An exclusive advisory lock (flock) on a run directory's mark file, held for the owner's life and

@@ -148,12 +148,16 @@ TEST(Evolution, KilledAtAnyMomentResumesToTheSameRun) {
 TEST(Evolution, ARunKilledBeforeItsFirstCheckpointStartsAfresh) {
   const fs::path whole = FreshDir("fresh_whole"), early = FreshDir("fresh_early");
   RunTo(whole, 1);
-  // What a kill during generation 0 leaves: the config, the CSV headers, part of a row.
+  // What a kill during generation 0 leaves: pdw's mark, the config, the CSV headers, part of a row,
+  // a temporary.
   fs::create_directories(early);
+  std::ofstream(early / ".pdw-run") << "pid 1\n";
   std::ofstream(early / "config.yaml") << "junk";
+  std::ofstream(early / "champion.json.tmp.77") << "{";
   std::ofstream(early / "individuals.csv") << IndividualsHeader() << "0,0,initial,-1,-1,0.1";
   EXPECT_FALSE(RunTo(early, 2, /*resume*/ true).interrupted);
   ExpectSameRun(whole, early);
+  EXPECT_FALSE(fs::exists(early / "champion.json.tmp.77"));
 }
 
 TEST(Evolution, RefusesToOverwriteOrResumeAgainstAnotherConfig) {

@@ -9,8 +9,10 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "core/input_error.hpp"
+#include "evo/run_directory.hpp"
 #include "report_test_support.hpp"
 #include "reports/run_data.hpp"
 #include "reports/synthetic_run.hpp"
@@ -321,7 +323,7 @@ TEST(RunData, MissingFileIsNamed) {
 
 TEST(RunData, UnknownCauseOfDeathNamesFileLineAndColumn) {
   const std::string e = FieldError("bad_death", 3, "death_reason", "melted");
-  EXPECT_NE(e.find("individuals.csv:3: death_reason: 'melted' is not a known cause of death"), std::string::npos) << e;
+  EXPECT_NE(e.find("individuals.csv:3: death_reason: 'melted' is not one of: timeout, hip_touched"), std::string::npos) << e;
 }
 
 TEST(RunData, NonNumericStepsNamesFileLineAndColumn) {
@@ -336,19 +338,19 @@ TEST(RunData, NonFiniteFitnessNamesFileLineAndColumn) {
 
 TEST(RunData, ReusedMustBeZeroOrOne) {
   const std::string e = FieldError("bad_reused", 5, "reused", "yes");
-  EXPECT_NE(e.find("individuals.csv:5: reused: 'yes' is not 0 or 1"), std::string::npos) << e;
+  EXPECT_NE(e.find("individuals.csv:5: reused: 'yes' is not a whole number"), std::string::npos) << e;
 }
 
 TEST(RunData, ShortRowNamesFileAndLine) {
   const std::string e = LoadError("short_row", "generations.csv",
                                   "generation,evaluated,reused,fitness_max,fitness_mean,fitness_median,fitness_min,"
                                   "steps_max,steps_mean,best_id,distinct_genomes,wall_time\n0,4,0,1.5\n");
-  EXPECT_NE(e.find("generations.csv:2: fitness_mean: the row has 4 fields, the header 12"), std::string::npos) << e;
+  EXPECT_NE(e.find("generations.csv:2: the row has 4 fields, the header 12"), std::string::npos) << e;
 }
 
 TEST(RunData, MissingColumnIsNamed) {
   const std::string e = LoadError("no_column", "generations.csv", "generation,evaluated\n0,4\n");
-  EXPECT_NE(e.find("generations.csv:1: reused: missing column in the header"), std::string::npos) << e;
+  EXPECT_NE(e.find("generations.csv:1: reused: the header is not pdw's: column 3 is '', expected 'reused'"), std::string::npos) << e;
 }
 
 TEST(RunData, MalformedChampionNamesLine) {
@@ -357,12 +359,16 @@ TEST(RunData, MalformedChampionNamesLine) {
 }
 
 TEST(RunData, ChampionWithoutResultIsNamed) {
-  const std::string e = LoadError("no_result", "champion.json", "{\"genes\": {\"m_h\": 2}, \"origin\": {\"id\": 1, \"generation\": 0}}");
-  EXPECT_NE(e.find("champion.json: result: missing"), std::string::npos) << e;
+  const fs::path d = FreshDir("no_result_src");
+  WriteSyntheticRun(d.string(), {4, 2, 1, 25.0, true});
+  nlohmann::json j = nlohmann::json::parse(ReadText(d / "champion.json"));
+  j.erase("result");
+  const std::string e = LoadError("no_result", "champion.json", j.dump(2));
+  EXPECT_NE(e.find("champion.json:1: result: missing"), std::string::npos) << e;
 }
 
 TEST(RunData, EmptyIndividualsIsAnError) {
-  const std::string e = LoadError("no_rows", "individuals.csv", "generation,id,steps,distance,fitness,death_reason,reused\n");
+  const std::string e = LoadError("no_rows", "individuals.csv", IndividualsHeader());
   EXPECT_NE(e.find("individuals.csv: no individuals"), std::string::npos) << e;
 }
 
