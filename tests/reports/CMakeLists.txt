@@ -5,6 +5,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(reports_tests
   report_test.cpp
+  run_data_test.cpp
   report_browser_test.cpp
 )
 target_link_libraries(reports_tests PRIVATE pdw::reports pdw::reports_synthetic GTest::gtest_main pdw_options)
