@@ -15,6 +15,8 @@
 #include <string>
 
 #include "core/genes.hpp"
+#include "core/genome.hpp"
+#include "evo/run_format.hpp"
 #include "support/command.hpp"
 #include "render/png_io.hpp"
 
@@ -78,16 +80,18 @@ TEST_F(RenderCommand, GenomeAndConfigGiveAPicture) {
 
 TEST_F(RenderCommand, RunReplaysTheBestOfAGeneration) {
   Write("run/config.yaml", "world: {slope_deg: 10}\nsimulation: {max_time: 0.4}\n");
-  // individuals.csv from the reference genome's genes, twice in generation 3 with different fitness.
-  const std::string genome_text = kGenomeText;
-  std::string header = "generation,id", row;
-  for (const auto& gene : pdw::kGenes) {
-    if (!gene.table_one) continue;
-    header += "," + std::string(gene.name);
-    const auto at = genome_text.find("\"" + std::string(gene.name) + "\":");
-    row += "," + genome_text.substr(at + gene.name.size() + 3, genome_text.find_first_of(",}\n", at + gene.name.size() + 3) - (at + gene.name.size() + 3));
+  // individuals.csv, written through the run format's own table, with the reference genome twice in
+  // generation 3 with different fitness: the fitter is replayed.
+  pdw::Individual ind;
+  ind.genome = pdw::LoadGenome(genome_, pdw::ParseConfig("world: {slope_deg: 10}\n", "run/config.yaml"));
+  ind.id = 0;
+  std::string csv = pdw::CsvHeader(pdw::IndividualColumns());
+  for (double fitness : {0.5, 0.9}) {
+    ind.result.fitness = fitness;
+    csv += pdw::CsvRow(pdw::IndividualColumns(), pdw::IndividualSource{3, ind});
+    ++ind.id;
   }
-  Write("run/individuals.csv", header + ",fitness\n3,0" + row + ",0.5\n3,1" + row + ",0.9\n");
+  Write("run/individuals.csv", csv);
   const CliRun r = Pdw("--run " + Path("run") + " --generation 3 --width 64 --height 48 --out " + Path("g.png"));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(fs::exists(Path("g.png")));
