@@ -246,5 +246,28 @@ TEST(RunData, RefusesAChampionWithAbsurdStepsOrAnUnknownKey) {
   }, "champion.json: origin: generation 5, id");
 }
 
+TEST(RunData, RenderReadsTheRunFilesThroughTheSameReaders) {
+  if (!PdwHas("render")) GTEST_SKIP() << "this build has no pdw render";
+  const fs::path d = FreshDir("render_reader") / "run";
+  WriteSyntheticRun(d.string(), {4, 2, 1, 25.0, true});
+  auto j = nlohmann::json::parse(ReadText(d / "champion.json"));
+  j["result"]["steps"] = 1e300;
+  WriteText(d / "champion.json", j.dump(2));
+  auto lines = Lines(d / "individuals.csv");
+  lines[2].insert(lines[2].size() - 1, ",7");
+  WriteText(d / "individuals.csv", Join(lines));
+  const auto before = Snapshot(d);
+  const fs::path out = FreshDir("render_reader_out") / "x.png";
+  CommandResult r = Pdw("render --run " + d.string() + " --champion --width 64 --height 48 --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("champion.json:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(": result.steps: 1.0000000000000001e+300 is out of range"), std::string::npos) << r.out;
+  r = Pdw("render --run " + d.string() + " --generation 1 --width 64 --height 48 --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("individuals.csv:3: the row has 44 fields, the header 43"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(Snapshot(d), before);
+}
+
 }  // namespace
 }  // namespace pdw::reports
