@@ -255,8 +255,8 @@ RunDirectory RunDirectory::Resume(const std::string& dir, const Config& config, 
     const std::string text = ReadSmallFile(cp, kMaxCheckpointBytes, "the checkpoint");
     json j;
     try {
-      j = json::parse(text);
-    } catch (const json::parse_error& e) {
+      j = ParseRunJson(text, cp);
+    } catch (const InputError& e) {
       r.Fail("", std::string("damaged checkpoint (not JSON): ") + e.what());
     }
     if (!j.is_object()) r.Fail("", "damaged checkpoint (not a JSON object)");

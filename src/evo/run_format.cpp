@@ -280,6 +280,43 @@ void ReadRunCsv(const std::string& path, std::span<const ColumnSpec* const> colu
   if (line_no == 0) ThrowInputError(path, 0, "", "the file is empty (no header line)");
 }
 
+json ParseRunJson(const std::string& text, const std::string& path) {
+  auto line_of = [&](std::size_t byte) {
+    byte = std::min(byte, text.size());
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte), '\n'));
+  };
+  // The keys seen in each open object; a key seen twice is refused where its second copy is.
+  std::vector<std::vector<std::string>> open;
+  std::string duplicate;
+  std::size_t searched = 0;
+  const json::parser_callback_t on_event = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) open.emplace_back();
+    if (event == json::parse_event_t::object_end && !open.empty()) open.pop_back();
+    if (event == json::parse_event_t::key && !open.empty() && duplicate.empty()) {
+      const std::string key = parsed.get<std::string>();
+      auto& seen = open.back();
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) duplicate = key;
+      seen.push_back(key);
+    }
+    return true;
+  };
+  json j;
+  try {
+    j = json::parse(text, on_event);
+  } catch (const json::parse_error& e) {
+    ThrowInputError(path, line_of(e.byte), "", "malformed JSON");
+  }
+  if (!duplicate.empty()) {
+    // NOTE: nlohmann reports no positions for keys: the line is that of the key's second appearance.
+    const std::string quoted = "\"" + duplicate + "\"";
+    searched = text.find(quoted);
+    const std::size_t second = searched == std::string::npos ? 0 : text.find(quoted, searched + 1);
+    ThrowInputError(path, line_of(second == std::string::npos ? searched : second), duplicate,
+                    "given twice in one object");
+  }
+  return j;
+}
+
 // ---- champion.json ----
 
 std::string ChampionText(const Individual& champion, int generation) {
@@ -367,14 +404,7 @@ class ChampionReader {
   }
 
   ChampionRecord Read() const {
-    json j;
-    try {
-      j = json::parse(text_);
-    } catch (const json::parse_error& e) {
-      const std::size_t byte = std::min<std::size_t>(e.byte, text_.size());
-      ThrowInputError(path_, 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(byte), '\n')),
-                      "", "malformed JSON");
-    }
+    const json j = ParseRunJson(text_, path_);
     if (!j.is_object()) ThrowInputError(path_, 1, "", "champion.json must be a JSON object");
     OnlyKeys(j, {}, {"description", "genes", "result", "origin"});
     ChampionRecord c;

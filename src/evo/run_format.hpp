@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/genome.hpp"
 #include "evo/evaluator.hpp"
 #include "evo/population.hpp"
@@ -149,6 +151,10 @@ void ReadRunCsv(const std::string& path, const std::vector<Column<Source>>& colu
 /// Refuses a row that parsed but does not fit the run (InputError naming file, line and column).
 [[noreturn]] void CsvFail(const std::string& path, const CsvRecord& row, std::string_view column,
                           const std::string& what);
+
+/// Parses a run file's JSON strictly: malformed JSON and a key given twice in one object (JSON
+/// leaves its meaning open) are InputErrors naming `path` and the line.
+nlohmann::json ParseRunJson(const std::string& text, const std::string& path);
 
 /// champion.json as read back: the best body of a run, its result and where it was born.
 struct ChampionRecord {

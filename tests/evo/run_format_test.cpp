@@ -292,6 +292,16 @@ TEST(RunFormat, ChampionRefusals) {
   e = ChampionError(j.dump(2));
   EXPECT_NE(e.find(": origin.generation: -1 is out of range"), std::string::npos) << e;
 
+  std::string text = ChampionJson().dump(2);
+  const std::size_t at = text.find("\"m_h\"");
+  text.insert(at, "\"m_h\": 1.5,\n    ");
+  e = ChampionError(text);
+  EXPECT_NE(e.find(": m_h: given twice in one object"), std::string::npos) << e;
+  EXPECT_NE(e.find("champion.json:" +
+                   std::to_string(2 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'))),
+            std::string::npos)
+      << e;
+
   e = ChampionError("{\n  \"genes\": {\n    \"m_h\": ,\n");
   EXPECT_NE(e.find("champion.json:3: malformed JSON"), std::string::npos) << e;
 }
