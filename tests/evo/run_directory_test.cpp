@@ -423,6 +423,10 @@ TEST(RunDirectory, ARunsOwnConfigAlwaysResumesIt) {
             true);
   std::atomic<bool> go_on{false};
   EXPECT_EQ(Evolve(RunConfig(yaml), {d.string(), 1, true}, go_on).stop_reason, "generations");
+  // And pdw report reads it.
+  const auto r = testing_support::RunCommand(std::string(PDW_BINARY) + " report " + d.string() + " --out " +
+                                             (Root() / "own_config_report").string() + " --no-render");
+  EXPECT_EQ(r.code, 0) << r.out;
 }
 
 }  // namespace
