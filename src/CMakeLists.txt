@@ -47,6 +47,8 @@ add_library(pdw_evo
   evo/operators.cpp
   evo/population.cpp
   evo/evaluator.cpp
+  evo/run_format.cpp
+  evo/algorithm_state.cpp
   evo/run_directory.cpp
   evo/evolution.cpp
 )

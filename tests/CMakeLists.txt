@@ -28,6 +28,8 @@ add_executable(core_tests
   evo/evolution_test.cpp
   evo/determinism_test.cpp
   evo/evaluator_test.cpp
+  evo/run_format_test.cpp
+  evo/run_directory_test.cpp
 )
 target_link_libraries(core_tests PRIVATE pdw::evo GTest::gtest pdw_options)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,6 +5,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(reports_tests
   report_test.cpp
+  run_data_test.cpp
   report_browser_test.cpp
   escape_test.cpp
   process_test.cpp
