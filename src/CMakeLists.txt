@@ -38,3 +38,21 @@ add_executable(pdw
 target_link_libraries(pdw PRIVATE pdw::core CLI11::CLI11 pdw_options)
 set_target_properties(pdw PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(pdw PRIVATE pdw::reports)  # pdw report (reports/)
+
+# pdw::analysis: fixed points, Floquet multipliers, continuation and robustness of a stride map
+# (docs/analysis.md). It knows no ODE: the map is a callable, so it is tested on closed-form maps.
+add_library(pdw_analysis
+  analysis/stride_map.cpp
+  analysis/fixed_point.cpp
+  analysis/floquet.cpp
+  analysis/continuation.cpp
+  analysis/robustness.cpp
+  analysis/analysis_json.cpp
+)
+add_library(pdw::analysis ALIAS pdw_analysis)
+# NOTE: the same include root as pdw_core (src/), for "analysis/..." and the header-only evo/random.hpp;
+# it does not link pdw_core.
+target_include_directories(pdw_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pdw_analysis
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE pdw_options)

@@ -8,7 +8,10 @@
 
 namespace pdw {
 
-enum class Purpose : std::uint64_t { kInitial = 1, kSelection = 2, kPairing = 3, kVariation = 4 };
+enum class Purpose : std::uint64_t {
+  kInitial = 1, kSelection = 2, kPairing = 3, kVariation = 4,
+  kAnalysis = 5,  ///< pdw analyze's robustness estimates (src/analysis/robustness.hpp)
+};
 
 class RandomStream {
  public:
