@@ -96,6 +96,25 @@ TEST(Continuation, RimlessWheelFallsWhereNoRollingGaitExists) {
   EXPECT_TRUE(c.bifurcations.empty());
 }
 
+TEST(Continuation, TheAttractorIsFollowedFromTheLastReturnNotFromTheGuess) {
+  // The guess 0.9 rad/s rolls on a slope of 0.10 rad but is below the vault rate (0.964) on 0.07,
+  // where the wheel still has a gait (1.05): started afresh from the guess, the sweep would fall.
+  const StrideMapFamily family = [](double slope) {
+    known::RimlessWheel w;
+    w.slope = slope;
+    return w.Map();
+  };
+  known::RimlessWheel at;
+  at.slope = 0.07;
+  ASSERT_LT(0.9, at.VaultRate());
+  ASSERT_GT(at.FixedRate(), at.VaultRate());
+  const Continuation c = Continue(family, {0.10, 0.07}, Eigen::Vector2d(0.9, 0), LogisticOptions());
+  ASSERT_EQ(c.points.size(), 2u);
+  EXPECT_FALSE(c.points[1].fell);
+  EXPECT_EQ(c.points[1].attractor_period, 1);
+  EXPECT_NEAR(c.points[1].returns.back(), at.FixedRate(), 1e-9);
+}
+
 TEST(Continuation, DetectPeriodNeedsTwoFullPeriodsAndTheSmallestFit) {
   auto states = [](std::initializer_list<double> xs) {
     std::vector<Eigen::VectorXd> v;
@@ -108,6 +127,7 @@ TEST(Continuation, DetectPeriodNeedsTwoFullPeriodsAndTheSmallestFit) {
   EXPECT_EQ(DetectPeriod(states({1, 2, 3, 1, 2, 3, 1, 2, 3}), 1e-9, {}), 0);  // period 3 is not looked for
   EXPECT_EQ(DetectPeriod(states({1, 2, 1, 2}), 1e-9, {}), 0);                  // too short for period 2
   EXPECT_EQ(DetectPeriod(states({1, 1 + 1e-6, 1}), 1e-5, {}), 1);
+  EXPECT_EQ(DetectPeriod(states({1, 1, 1.5, 1, 1}), 1e-9, {}), 0);  // every pair counts, not the first
 }
 
 TEST(Continuation, RejectsOptionsOutOfRange) {

@@ -48,8 +48,9 @@ TEST(FixedPoint, LogisticFixedPointIsOneMinusOneOverR) {
     // |x - x*| <= residual / |1 - multiplier| (observed 4e-11 at r = 3.3).
     EXPECT_NEAR(f.state[0], known::LogisticFixedPoint(r), 1e-10) << "r = " << r;
     EXPECT_LE(f.residual, 1e-10);
-    // DF = r (1 - 2 x*) = 2 - r; central differences on a quadratic are exact but for rounding.
-    EXPECT_NEAR(f.jacobian(0, 0), known::LogisticMultiplier(r), 1e-9) << "r = " << r;
+    // DF = r (1 - 2 x*) = 2 - r; central differences on a quadratic are exact but for rounding,
+    // so the error is the state's, times f'' = -2r (observed 2.5e-10 at r = 3.3).
+    EXPECT_NEAR(f.jacobian(0, 0), known::LogisticMultiplier(r), 2e-9) << "r = " << r;
   }
 }
 
@@ -64,7 +65,7 @@ TEST(FixedPoint, LogisticTwoCycleMatchesClosedForm) {
   EXPECT_NEAR(f.state[0], hi, 1e-10);
   ASSERT_EQ(f.orbit.size(), 2u);
   EXPECT_NEAR(f.orbit[1][0], lo, 1e-10);
-  // The multiplier of the 2-cycle, 4 + 2r - r^2 = 0.16 at r = 3.2 (observed error 3e-11).
+  // The multiplier of the 2-cycle, 4 + 2r - r^2 = 0.16 at r = 3.2 (observed error 1.4e-9).
   EXPECT_NEAR(f.jacobian(0, 0), known::LogisticTwoCycleMultiplier(r), 1e-8);
 }
 
@@ -93,7 +94,7 @@ TEST(FixedPoint, LogisticFourCycleMultiplierIsTheProductOfSlopesAlongTheOrbit) {
   ASSERT_EQ(f.orbit.size(), 4u);
   double chain = 1;
   for (const Eigen::VectorXd& s : f.orbit) chain *= r * (1 - 2 * s[0]);
-  EXPECT_NEAR(f.jacobian(0, 0), chain, 1e-7);  // observed 4e-10
+  EXPECT_NEAR(f.jacobian(0, 0), chain, 1e-9);  // observed 9e-11
   EXPECT_LT(std::abs(chain), 1);
 }
 
@@ -103,9 +104,11 @@ TEST(FixedPoint, RimlessWheelRollsAtTheAnalyticRate) {
   EXPECT_NEAR(w.FixedRate(), 1.12499, 1e-5);
   const FixedPoint f = FindFixedPoint(w.Map(), Eigen::Vector2d(2.0, 0), {});
   ASSERT_TRUE(f.converged) << f.failure;
-  EXPECT_NEAR(f.state[0], w.FixedRate(), 1e-10);
-  EXPECT_NEAR(f.state[1], w.FixedRate() / w.Eta(), 1e-10);
-  EXPECT_NEAR(f.jacobian(0, 0), w.Multiplier(), 1e-8);
+  // The residual tolerance 1e-10 bounds the error by 1e-10 / (1 - eta^2) = 2.2e-10 (observed 1.5e-12
+  // and 2e-12: Newton's last step overshoots the tolerance); the multiplier observed to 1e-12.
+  EXPECT_NEAR(f.state[0], w.FixedRate(), 3e-10);
+  EXPECT_NEAR(f.state[1], w.FixedRate() / w.Eta(), 3e-10);
+  EXPECT_NEAR(f.jacobian(0, 0), w.Multiplier(), 1e-10);
   EXPECT_NEAR(f.jacobian(0, 1), 0, 1e-8);  // the map forgets omega-
 }
 
@@ -151,7 +154,7 @@ TEST(FixedPoint, JacobianFallsBackToOneSidedDifferencesBesideAFall) {
   const Eigen::VectorXd x = V1(known::LogisticFixedPoint(r));
   const std::optional<Eigen::MatrixXd> j = FiniteDifferenceJacobian(map, x, *map(x), 1, {});
   ASSERT_TRUE(j.has_value());
-  // One-sided: error r h = 2.5 * 3.6e-6 (observed 9e-6).
+  // One-sided: error of order r h = 2.5 * 3.6e-6 (observed 1.5e-5).
   EXPECT_NEAR((*j)(0, 0), known::LogisticMultiplier(r), 1e-4);
   const StrideMap never = [](const Eigen::VectorXd&) -> std::optional<Eigen::VectorXd> { return std::nullopt; };
   EXPECT_FALSE(FiniteDifferenceJacobian(never, x, x, 1, {}).has_value());

@@ -27,7 +27,7 @@ TEST(Floquet, LinearMapMultipliersAreItsEigenvaluesSortedByModulus) {
   ASSERT_TRUE(f.converged);
   const Floquet q = FloquetMultipliers(f.jacobian);
   ASSERT_EQ(q.multipliers.size(), 4u);
-  // Exact to 1e-8 (observed 3e-11): central differences of a linear map err only by rounding.
+  // Exact to 1e-8 (observed 1.1e-11): central differences of a linear map err only by rounding.
   const std::complex<double> expected[] = {{0.2, 0.6}, {0.2, -0.6}, {0.5, 0}, {-0.3, 0}};
   for (int i = 0; i < 4; ++i) {
     EXPECT_NEAR(q.multipliers[i].real(), expected[i].real(), 1e-8) << i;
@@ -75,7 +75,7 @@ TEST(Floquet, DeclaredNeutralDirectionsAreSetApartAndMeasured) {
   ASSERT_TRUE(f.converged) << f.failure;
   const Floquet q = FloquetMultipliers(f.jacobian, m.Declared());
   ASSERT_EQ(q.multipliers.size(), 1u);
-  EXPECT_NEAR(q.multipliers[0].real(), 0.4, 1e-8);
+  EXPECT_NEAR(q.multipliers[0].real(), 0.4, 1e-8);  // observed 9e-13
   EXPECT_TRUE(q.stable);
   ASSERT_EQ(q.neutral.size(), 2u);
   EXPECT_EQ(q.neutral[0].name, "symmetry");
@@ -85,7 +85,8 @@ TEST(Floquet, DeclaredNeutralDirectionsAreSetApartAndMeasured) {
   EXPECT_LT(q.neutral[0].invariance_error, 1e-8);
   EXPECT_LT(q.neutral[1].invariance_error, 1e-8);
 
-  // Undeclared, the symmetry's 1 is the largest multiplier and stability is a coin toss on rounding.
+  // Undeclared, the symmetry's 1 is the largest multiplier and stability is a coin toss on rounding
+  // (observed max_abs 0.99999999999542: "stable").
   const Floquet raw = FloquetMultipliers(f.jacobian);
   ASSERT_EQ(raw.multipliers.size(), 3u);
   EXPECT_NEAR(raw.max_abs, 1, 1e-8);
@@ -102,7 +103,7 @@ TEST(Floquet, NewtonOnASymmetricMapStepsToTheNearestFixedPoint) {
   ASSERT_TRUE(f.converged) << f.failure;
   const Eigen::Vector3d u = m.symmetry.normalized();
   const Eigen::Vector3d nearest = m.center + u * u.dot(guess - m.center);
-  EXPECT_LT((f.state - nearest).norm(), 1e-8) << f.state.transpose() << " vs " << nearest.transpose();
+  EXPECT_LT((f.state - nearest).norm(), 2e-10) << f.state.transpose() << " vs " << nearest.transpose();
 }
 
 TEST(Floquet, AWrongDeclarationShowsAsInvarianceError) {
@@ -118,8 +119,8 @@ TEST(Floquet, RimlessWheelMultiplierIsEtaSquaredOnceTheForgottenRateIsSetApart) 
   ASSERT_TRUE(f.converged);
   const Floquet q = FloquetMultipliers(f.jacobian, {{"omega_before_impact", CoordinateDirection(2, 1), 0}});
   ASSERT_EQ(q.multipliers.size(), 1u);
-  // For rho = 0 this is McGeer's cos^2(2 alpha); with the hub's inertia, eta^2 (observed error 2e-11).
-  EXPECT_NEAR(q.multipliers[0].real(), w.Multiplier(), 1e-8);
+  // For rho = 0 this is McGeer's cos^2(2 alpha); with the hub's inertia, eta^2 (observed error 1e-12).
+  EXPECT_NEAR(q.multipliers[0].real(), w.Multiplier(), 1e-10);
   EXPECT_NEAR(q.neutral[0].measured, 0, 1e-8);
   known::RimlessWheel point_mass = w;
   point_mass.rho = 0;

@@ -32,6 +32,19 @@ TEST(Robustness, ReturnsToOrbitJudgesTheBasinEdge) {
   EXPECT_FALSE(ReturnsToOrbit(k.map, k.orbit, k.orbit[0] + Eigen::Vector2d(5, 0), hurried));
 }
 
+TEST(Robustness, ReturningToAnyPhaseOfTheOrbitCounts) {
+  // The logistic 2-cycle at r = 3.2: one return from near x+ lands near x-, the orbit's other phase.
+  const double r = 3.2;
+  const std::vector<Eigen::VectorXd> orbit{Eigen::VectorXd::Constant(1, known::LogisticTwoCycle(r, +1)),
+                                           Eigen::VectorXd::Constant(1, known::LogisticTwoCycle(r, -1))};
+  ReturnCriterion one;
+  one.max_returns = 1;
+  one.tolerance = 1e-3;
+  EXPECT_TRUE(ReturnsToOrbit(known::LogisticMap(r), orbit, orbit[0] + Eigen::VectorXd::Constant(1, 1e-4), one));
+  // Far off, one return is not enough.
+  EXPECT_FALSE(ReturnsToOrbit(known::LogisticMap(r), orbit, Eigen::VectorXd::Constant(1, 0.3), one));
+}
+
 TEST(Robustness, BisectionFindsTheVaultRate) {
   const Wheel k;
   const BisectionResult down =
