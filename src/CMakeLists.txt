@@ -48,6 +48,7 @@ add_library(pdw_analysis
   analysis/continuation.cpp
   analysis/robustness.cpp
   analysis/analysis_json.cpp
+  analysis/bifurcation_csv.cpp
 )
 add_library(pdw::analysis ALIAS pdw_analysis)
 # NOTE: the same include root as pdw_core (src/), for "analysis/..." and the header-only evo/random.hpp;

@@ -9,6 +9,7 @@ add_executable(analysis_tests
   continuation_test.cpp
   robustness_test.cpp
   analysis_json_test.cpp
+  bifurcation_csv_test.cpp
 )
 target_link_libraries(analysis_tests PRIVATE pdw::analysis GTest::gtest_main pdw_options)
 target_include_directories(analysis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
