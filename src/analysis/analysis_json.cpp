@@ -43,7 +43,9 @@ nlohmann::json ToJson(const Continuation& c) {
                       {"floquet", ToJson(p.floquet)},
                       {"attractor_period", p.attractor_period},
                       {"fell", p.fell},
-                      {"returns", p.returns}});
+                      {"returns", p.returns},
+                      {"attractor_orbit", ToJson(p.attractor_orbit)},
+                      {"attractor_floquet", ToJson(p.attractor_floquet)}});
   nlohmann::json bifs = nlohmann::json::array();
   for (const Bifurcation& b : c.bifurcations)
     bifs.push_back({{"kind", b.kind}, {"from", b.from}, {"to", b.to}, {"estimate", b.estimate}});

@@ -20,7 +20,8 @@ nlohmann::json ToJson(const Floquet& f);
 nlohmann::json ToJson(const BisectionResult& b);
 /// {fraction, standard_error, passed, samples}.
 nlohmann::json ToJson(const FractionEstimate& f);
-/// {points: [{parameter, fixed_point, floquet, attractor_period, fell, returns}], bifurcations:
+/// {points: [{parameter, fixed_point, floquet, attractor_period, fell, returns, attractor_orbit,
+/// attractor_floquet}], bifurcations:
 /// [{kind, from, to, estimate}]}.
 nlohmann::json ToJson(const Continuation& c);
 

@@ -74,6 +74,14 @@ Continuation Continue(const StrideMapFamily& family, const std::vector<double>& 
     if (!pt.fell) {
       pt.attractor_period = DetectPeriod(recorded, options.period_tolerance, options.newton.scale);
       attractor_start = x;
+      const bool branch_is_attractor = pt.fixed_point.converged && pt.fixed_point.period == pt.attractor_period;
+      if (options.solve_attractor && pt.attractor_period > 0 && !branch_is_attractor) {
+        NewtonOptions o = options.newton;
+        o.period = pt.attractor_period;
+        pt.attractor_orbit = FindFixedPoint(map, x, o);
+        if (pt.attractor_orbit.converged && pt.attractor_orbit.jacobian.size() > 0)
+          pt.attractor_floquet = FloquetMultipliers(pt.attractor_orbit.jacobian, options.neutral);
+      }
     } else {
       attractor_start = branch_guess;  // start the next attractor from the branch instead
     }

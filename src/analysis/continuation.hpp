@@ -27,6 +27,10 @@ struct ContinuationOptions {
   /// The attractor has period k (1, 2 or 4, the smallest that fits) when every recorded return
   /// is within this scaled max norm of the return k later. > 0.
   double period_tolerance = 1e-6;
+  /// Where the attractor's period (1, 2 or 4) differs from the branch's, also solve for the
+  /// attractor's own orbit by Newton from its last return (its multipliers then say how stable the
+  /// gait the body actually walks is, e.g. a period-2 gait past a flip). Costs one more search there.
+  bool solve_attractor = true;
 };
 
 /// One parameter value of the sweep.
@@ -39,6 +43,10 @@ struct ContinuationPoint {
   int attractor_period = 0;
   bool fell = false;           ///< the map failed while iterating the attractor
   std::vector<double> returns;  ///< the stride variable of each recorded return, in order (up to a fall)
+  /// The attractor's orbit by Newton at period attractor_period, when solve_attractor is set and that
+  /// period differs from the branch's (else not searched: converged false, iterations 0).
+  FixedPoint attractor_orbit;
+  Floquet attractor_floquet;   ///< its multipliers; empty unless attractor_orbit.converged
 };
 
 /// A change of stability between two neighbouring parameter values of the branch.

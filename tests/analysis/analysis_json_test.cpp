@@ -58,6 +58,9 @@ TEST(AnalysisJson, ContinuationListsPointsAndBifurcations) {
   EXPECT_EQ(j.at("points")[1].at("attractor_period"), 2);
   EXPECT_EQ(j.at("points")[1].at("returns").size(), 8u);
   EXPECT_EQ(j.at("points")[0].at("fixed_point").at("period"), 1);
+  EXPECT_EQ(j.at("points")[1].at("attractor_orbit").at("period"), 2);
+  EXPECT_EQ(j.at("points")[1].at("attractor_orbit").at("converged"), true);
+  EXPECT_EQ(j.at("points")[1].at("attractor_floquet").at("stable"), true);
   ASSERT_EQ(j.at("bifurcations").size(), 1u);
   EXPECT_EQ(j.at("bifurcations")[0].at("kind"), "flip");
   EXPECT_NEAR(j.at("bifurcations")[0].at("estimate").get<double>(), 3.0, 1e-8);

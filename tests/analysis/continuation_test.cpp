@@ -49,14 +49,33 @@ TEST(Continuation, LogisticBranchFlipsAtRThreeAndTheAttractorDoubles) {
       const double hi = known::LogisticTwoCycle(r, +1), lo = known::LogisticTwoCycle(r, -1);
       for (double x : p.returns) EXPECT_LT(std::min(std::abs(x - hi), std::abs(x - lo)), 1e-9) << "r = " << r;
     }
+    // Past the flip the attractor's own orbit is solved too: the period-2 gait and its multiplier
+    // 4 + 2r - r^2, the period-4 one with the product of slopes (finite differences against the
+    // product: observed error 1.8e-9).
+    if (expected == 1) {
+      EXPECT_EQ(p.attractor_orbit.iterations, 0) << "r = " << r;  // the branch is the attractor
+      EXPECT_FALSE(p.attractor_orbit.converged);
+    } else {
+      ASSERT_TRUE(p.attractor_orbit.converged) << "r = " << r;
+      EXPECT_EQ(p.attractor_orbit.period, expected);
+      ASSERT_EQ(p.attractor_floquet.multipliers.size(), 1u);
+      EXPECT_TRUE(p.attractor_floquet.stable) << "r = " << r;
+      double chain = 1;
+      for (const Eigen::VectorXd& s : p.attractor_orbit.orbit) chain *= r * (1 - 2 * s[0]);
+      EXPECT_NEAR(p.attractor_floquet.multipliers[0].real(), chain, 1e-8) << "r = " << r;
+      if (expected == 2) {
+        EXPECT_NEAR(chain, known::LogisticTwoCycleMultiplier(r), 1e-12) << "r = " << r;  // observed 2e-14
+      }
+    }
   }
   ASSERT_EQ(c.bifurcations.size(), 1u);
   const Bifurcation& b = c.bifurcations[0];
   EXPECT_EQ(b.kind, "flip");
   EXPECT_NEAR(b.from, 2.97, 1e-12);
   EXPECT_NEAR(b.to, 3.02, 1e-12);
-  // |2 - r| is linear on both sides, so the interpolated crossing is r = 3 but for rounding.
-  EXPECT_NEAR(b.estimate, 3.0, 1e-8);
+  // |2 - r| is linear on both sides, so the interpolated crossing is r = 3 but for rounding
+  // (observed 1.8e-12).
+  EXPECT_NEAR(b.estimate, 3.0, 2e-11);
 }
 
 TEST(Continuation, ChaosHasNoPeriodAndSpreadReturns) {

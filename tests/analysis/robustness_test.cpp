@@ -68,8 +68,16 @@ TEST(Robustness, BisectionOfAThresholdPredicate) {
   EXPECT_GE(r.smallest_failing, 0.3);
   const BisectionResult none = LargestPassingSize([](double) { return false; }, 1.0, 1e-3);
   EXPECT_EQ(none.largest, 0);
-  EXPECT_THROW(LargestPassingSize([](double) { return true; }, 0, 1e-3), std::invalid_argument);
-  EXPECT_THROW(LargestPassingSize([](double) { return true; }, 1, 0), std::invalid_argument);
+  auto message = [](double max_size, double resolution) {
+    try {
+      LargestPassingSize([](double) { return true; }, max_size, resolution);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(0, 1e-3).find("max_size = 0.0"), std::string::npos) << message(0, 1e-3);
+  EXPECT_NE(message(1, 0).find("resolution = 0.0"), std::string::npos) << message(1, 0);
 }
 
 TEST(Robustness, BasinFractionMatchesTheArcOfTheCircle) {
