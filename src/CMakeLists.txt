@@ -3,6 +3,7 @@
 #   pdw::model  body model, Evaluation, limit cycle, trajectory files         (no ODE: render links this)
 #   pdw::sim    the ODE simulation and the one evaluation road (sim/evaluate)
 #   pdw::evo    the genetic algorithm, threaded evaluation, run directory
+#   pdw::analysis  fixed points, Floquet multipliers, continuation of a stride map (no ODE)
 # render/ and reports/ build on these; the `pdw` application (src/cli/) is the only target that
 # sees them all.
 add_library(pdw_core
@@ -56,3 +57,22 @@ add_library(pdw::evo ALIAS pdw_evo)
 target_link_libraries(pdw_evo PUBLIC pdw::sim Threads::Threads PRIVATE pdw_options)
 
 add_subdirectory(mpi)  # pdw::mpi: the launcher's environment and, when MPI is found, the MPI backend
+
+# pdw::analysis: fixed points, Floquet multipliers, continuation and robustness of a stride map
+# (docs/analysis.md). It knows no ODE: the map is a callable, so it is tested on closed-form maps.
+add_library(pdw_analysis
+  analysis/stride_map.cpp
+  analysis/fixed_point.cpp
+  analysis/floquet.cpp
+  analysis/continuation.cpp
+  analysis/robustness.cpp
+  analysis/analysis_json.cpp
+  analysis/bifurcation_csv.cpp
+)
+add_library(pdw::analysis ALIAS pdw_analysis)
+# NOTE: the same include root as pdw_core (src/), for "analysis/..." and the header-only evo/random.hpp;
+# it does not link pdw_core.
+target_include_directories(pdw_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pdw_analysis
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE pdw_options)

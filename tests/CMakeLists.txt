@@ -51,3 +51,4 @@ if(PDW_HAVE_MPI)
   add_subdirectory(mpi)  # mpi_tests (tests/mpi/): pdw evolve under mpirun
 endif()
 add_subdirectory(hostile) # hostile_tests: the hostile-input corpus (tests/hostile/cases/)
+add_subdirectory(analysis)  # analysis_tests (tests/analysis/)
