@@ -41,10 +41,14 @@ TEST(StochasticUniversalSampling, NeverPicksZeroFitnessUnlessAllAreZero) {
 }
 
 TEST(StochasticUniversalSampling, OneStartDrawDeterminesTheSelection) {
+  // Cumulative fitness 1, 3, 6, 10, 15, 21, 28, 36: four pointers 9 apart, the first at 9 u.
   const std::vector<double> f = {1, 2, 3, 4, 5, 6, 7, 8};
-  EXPECT_EQ(StochasticUniversalSampling(f, 4, 0.3), StochasticUniversalSampling(f, 4, 0.3));
-  // The pointers are evenly spaced: the pick with start 0 is the pick at fixed positions 0, 9, 18, 27.
+  // u = 0: pointers at 0, 9, 18, 27.
   EXPECT_EQ(StochasticUniversalSampling(f, 4, 0.0), (std::vector<int>{0, 3, 5, 6}));
+  // u = 0.3: at 2.7, 11.7, 20.7, 29.7.
+  EXPECT_EQ(StochasticUniversalSampling(f, 4, 0.3), (std::vector<int>{1, 4, 5, 7}));
+  // u = 0.9: at 8.1, 17.1, 26.1, 35.1.
+  EXPECT_EQ(StochasticUniversalSampling(f, 4, 0.9), (std::vector<int>{3, 5, 6, 7}));
 }
 
 Config Rates(double pc, double pm) {
