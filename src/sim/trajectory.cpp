@@ -1,6 +1,7 @@
 #include "sim/trajectory.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <istream>
@@ -22,6 +23,12 @@ constexpr int kFormatVersion = 1;
 constexpr std::size_t kMaxLineBytes = 1 << 20;
 /// A quaternion this far from unit length is not a rotation (a zero one, or garbage).
 constexpr double kQuaternionNormTolerance = 1e-6;
+
+std::string FormatValue(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
 
 json Vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
@@ -66,7 +73,7 @@ class LineReader {
   double Range(const json& obj, const char* key, double lo, double hi) const {
     if (!obj.contains(key)) Fail(key, "missing");
     const double x = Number(obj[key], key);
-    if (x < lo || x > hi) Fail(key, std::to_string(x) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (x < lo || x > hi) Fail(key, FormatValue(x) + " is out of range " + RangeText(lo, hi));
     return x;
   }
   Eigen::Vector3d Vec3(const json& a, const std::string& key) const {
@@ -195,7 +202,8 @@ Trajectory ReadTrajectory(std::istream& in, const std::string& source) {
       if (!j.is_object()) ThrowInputError(source, n, "", "each line of a trajectory is a JSON object");
       return j;
     } catch (const json::parse_error& e) {
-      ThrowInputError(source, n, "", std::string("malformed trajectory line: ") + e.what());
+      // The byte where parsing stopped, in our words: the library's message names its own internals.
+      ThrowInputError(source, n, "", "not a JSON object (malformed at byte " + std::to_string(e.byte) + ")");
     }
   };
   if (!ReadLine(in, line, source, 1)) ThrowInputError(source, 0, "", "empty trajectory file");

@@ -110,7 +110,7 @@ TEST_F(RenderCommand, RunWithoutConfigIsAnInputError) {
 
 TEST_F(RenderCommand, CorruptTrajectoryIsAnInputError) {
   const std::string t = Write("bad.jsonl", "{\"format\":\"pdw-trajectory\",\"version\":1,\n");
-  ExpectInputError("--trajectory " + t, Path("x.mp4"), "malformed trajectory");
+  ExpectInputError("--trajectory " + t, Path("x.mp4"), "bad.jsonl:1: not a JSON object");
 }
 
 TEST_F(RenderCommand, OddVideoDimensionsAreAnInputError) {
