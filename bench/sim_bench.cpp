@@ -15,6 +15,7 @@
 #include "core/genome.hpp"
 #include "evo/evaluator.hpp"
 #include "evo/population.hpp"
+#include "sim/evaluate.hpp"
 #include "sim/simulation.hpp"
 #include "sim/walker_spec.hpp"
 
@@ -26,7 +27,7 @@ pdw::Config ReferenceConfig() { return pdw::LoadConfig(kSrc + "/configs/referenc
 
 pdw::WalkerSpec ReferenceSpec() {
   const pdw::Config c = ReferenceConfig();
-  return pdw::MakeWalkerSpec(pdw::LoadGenome(kSrc + "/configs/genomes/reference.json", c), c);
+  return pdw::SpecFor(pdw::LoadGenome(kSrc + "/configs/genomes/reference.json", c), c);
 }
 
 constexpr double kSimulatedSeconds = 5.0;
