@@ -39,6 +39,7 @@ add_library(pdw_sim
   sim/metrics.cpp
   sim/simulation.cpp
   sim/evaluate.cpp
+  sim/noise.cpp
   sim/trajectory_recorder.cpp
 )
 add_library(pdw::sim ALIAS pdw_sim)

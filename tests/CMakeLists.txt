@@ -11,6 +11,7 @@ add_executable(core_tests
   core/config_base_genome_test.cpp
   core/genome_test.cpp
   core/config_fields_test.cpp
+  core/config_noise_test.cpp
   core/input_file_test.cpp
   sim/step_counter_test.cpp
   sim/limit_cycle_test.cpp
@@ -27,6 +28,7 @@ add_executable(core_tests
   sim/evaluate_stop_test.cpp
   sim/certified_fitness_test.cpp
   sim/staged_fitness_test.cpp
+  sim/evaluation_noise_test.cpp
   cli/simulate_command_test.cpp
   cli/analyze_command_test.cpp
   cli/simulate_signal_test.cpp
@@ -36,6 +38,8 @@ add_executable(core_tests
   evo/evolution_test.cpp
   evo/determinism_test.cpp
   evo/evaluator_test.cpp
+  evo/evaluator_noise_test.cpp
+  evo/evolution_noise_test.cpp
   evo/run_format_test.cpp
   evo/run_directory_test.cpp
   evo/map_elites_test.cpp

@@ -243,13 +243,30 @@ class ValidateVisitor {
   std::string section_;
 };
 
-/// Writes the fields of VisitConfigFields as YAML.
+/// Writes the fields of VisitConfigFields as YAML. A section named in `omit` is left out whole
+/// (with the sections nested in it).
 struct EmitVisitor {
   YAML::Emitter& y;
-  void Section(const char* name) { y << YAML::Key << name << YAML::Value << YAML::BeginMap; }
-  void EndSection() { y << YAML::EndMap; }
+  std::string omit;
+  int omitting = 0;  // depth inside an omitted section (0: writing)
+  void Section(const char* name) {
+    if (omitting > 0 || name == omit) {
+      ++omitting;
+      return;
+    }
+    y << YAML::Key << name << YAML::Value << YAML::BeginMap;
+  }
+  void EndSection() {
+    if (omitting > 0) {
+      --omitting;
+      return;
+    }
+    y << YAML::EndMap;
+  }
   template <typename T>
-  void Put(const char* k, const T& x) { y << YAML::Key << k << YAML::Value << x; }
+  void Put(const char* k, const T& x) {
+    if (omitting == 0) y << YAML::Key << k << YAML::Value << x;
+  }
   void Number(const char* k, double& x, Range, const char*) { Put(k, x); }
   void Integer(const char* k, int& x, int, int) { Put(k, x); }
   void Unsigned64(const char* k, std::uint64_t& x) { Put(k, x); }
@@ -424,6 +441,15 @@ void Validate(const Config& config) {
   ValidateVisitor check(config);
   VisitConfigFields(copy, check);
   ValidateGenes(config);
+  // NOTE: launch refinement compares a refined genome's fitness with the body's: under noise both
+  // would be one draw of a random number, and the comparison would keep the luckier draw. Refused
+  // rather than given a meaning no one asked for.
+  if (config.evaluation.noise.samples > 0 && config.evolution.refine_launch) {
+    ThrowConfigError(config, "evaluation.noise.samples",
+                     std::to_string(config.evaluation.noise.samples) +
+                         " noisy samples cannot be combined with evolution.refine_launch: true; "
+                         "set samples to 0 or refine_launch to false");
+  }
 }
 
 Config ParseConfig(const std::string& yaml_text, const std::string& source) {
@@ -443,7 +469,7 @@ Config ParseConfig(const std::string& yaml_text, const std::string& source) {
   if (root && !root.IsNull()) {
     if (!root.IsMap()) {
       ThrowInputError(source, SectionReader::LineOf(root), "",
-                      "a config must be a mapping of sections (world, simulation, body, fitness, evolution, genes)");
+                      "a config must be a mapping of sections (world, simulation, body, fitness, evolution, evaluation, genes)");
     }
     // The sections' lines too, so that a check of a whole section ("genes": nothing to search)
     // names the line of its key.
@@ -453,7 +479,7 @@ Config ParseConfig(const std::string& yaml_text, const std::string& source) {
     // The slope gene's fixed value follows the world unless genes.slope says otherwise.
     c.genes[Index(Gene::slope)].fixed = c.world.slope_deg;
     ReadGenes(top.Take("genes"), source, c);
-    top.Finish("world, simulation, body, fitness, evolution, genes");
+    top.Finish("world, simulation, body, fitness, evolution, evaluation, genes");
     if (!c.base_genome.empty()) ApplyBaseGenome(c);
   }
   Validate(c);
@@ -467,7 +493,9 @@ std::string ToYaml(const Config& c) {
   YAML::Emitter y;
   y.SetDoublePrecision(17);
   y << YAML::BeginMap;
-  EmitVisitor writer{y};
+  // A default evaluation section is not written: the config.yaml of a run without noise stays as
+  // it was before the section existed.
+  EmitVisitor writer{y, c.evaluation == EvaluationDef{} ? "evaluation" : ""};
   Config copy = c;  // the visitor takes fields by reference; writing never changes them
   VisitConfigFields(copy, writer);
   y << YAML::Key << "genes" << YAML::Value << YAML::BeginMap;

@@ -61,6 +61,13 @@ constexpr std::array<std::string_view, 3> EnumNames(MutationScale) { return {"va
 constexpr std::array<std::string_view, 3> EnumNames(SearchAlgorithm) { return {"ga", "cmaes", "map_elites"}; }
 constexpr std::array<std::string_view, 3> EnumNames(CmaesRestarts) { return {"none", "ipop", "bipop"}; }
 
+/// How evaluation.noise makes one fitness of a body's K noisy lives.
+enum class NoiseAggregate {
+  kMean,  ///< "mean": the mean over the K samples (an estimate of the expected fitness)
+  kMin,   ///< "min": the worst of the K samples (a body is as good as its worst life)
+};
+constexpr std::array<std::string_view, 2> EnumNames(NoiseAggregate) { return {"mean", "min"}; }
+
 /// What a MAP-Elites archive's axis measures (evo/map_elites.hpp): a gait descriptor of
 /// sim/gait.hpp's GaitDescriptors() by its name there, or the Evaluation's Froude number.
 /// NOTE: core cannot see sim, so the names are listed here; tests/evo/map_elites_test.cpp checks
@@ -220,6 +227,32 @@ struct EvolutionDef {
   bool operator==(const EvolutionDef&) const = default;
 };
 
+/// evaluation.noise (docs/search.md, "Noise in evolution"): each body is judged over `samples`
+/// lives with independent noise, as Vaughan and Harvey evolved walkers under internal and external
+/// noise. Each kind is off at 0; samples 0 is the paper's noiseless evaluation, and then every
+/// other key here is unused.
+struct NoiseDef {
+  int samples = 0;                     ///< K noisy lives per body (range [0, 1000]; 0: no noise)
+  NoiseAggregate aggregate = NoiseAggregate::kMean;  ///< mean | min
+  /// Build errors: every evolved gene off by a uniform error in +-build_error of its range, clamped
+  /// to the range (the draw of pdw analyze's build_errors, sim/noise.hpp).
+  double build_error = 0.0;            ///< fraction of each evolved gene's range (range [0, 1])
+  /// Pushes: impulses of push_impulse on the torso at random times (a Poisson process of
+  /// push_rate), each in a direction drawn uniformly in the incline's plane (along and across it).
+  double push_impulse = 0.0;           ///< size of every push (unit: N s, range [0, 100])
+  double push_rate = 0.0;              ///< mean pushes per second of life (unit: s^-1, range [0, 100])
+  /// Slope variation: the incline drawn afresh at every step (touchdown), normal about world's
+  /// slope with this standard deviation (the draw of pdw analyze's slope_noise, sim/noise.hpp).
+  double slope_sigma_deg = 0.0;        ///< (unit: degree, range [0, 5])
+  bool operator==(const NoiseDef&) const = default;
+};
+
+/// How a body is judged, beyond one life in the nominal world.
+struct EvaluationDef {
+  NoiseDef noise;                      ///< evaluation.noise.*
+  bool operator==(const EvaluationDef&) const = default;
+};
+
 struct Config {
   std::string source;                  ///< the file it was read from (for messages; empty when built in code)
   std::map<std::string, int> lines;    ///< the line each key was read from ("world.slope_deg" -> 2), for messages
@@ -235,6 +268,9 @@ struct Config {
   BodyDef body;
   FitnessDef fitness;
   EvolutionDef evolution;
+  /// evaluation.*: written to a resolved config.yaml only when it is not the default, so the
+  /// config files (and their hashes) of runs without noise stay as they were.
+  EvaluationDef evaluation;
   std::array<GeneBounds, kGeneCount> genes;  ///< indexed by Gene
 
   /// The default config: Table I ranges, Table II rates, optional genes fixed (v_ini = 0,
@@ -245,7 +281,7 @@ struct Config {
   /// so a config and its resolved copy compare equal.
   bool operator==(const Config& o) const {
     return world == o.world && simulation == o.simulation && body == o.body && fitness == o.fitness &&
-           evolution == o.evolution && genes == o.genes;
+           evolution == o.evolution && evaluation == o.evaluation && genes == o.genes;
   }
 };
 

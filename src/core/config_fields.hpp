@@ -134,6 +134,22 @@ void VisitConfigFields(Config& c, Visitor& v) {
     v.EndSection();
   }
   v.EndSection();
+
+  // NOTE: after evolution, and written only when it is not the default (core/config.cpp, ToYaml),
+  // so a resolved config.yaml without noise is byte for byte as before the section existed.
+  v.Section("evaluation");
+  {
+    NoiseDef& n = c.evaluation.noise;
+    v.Section("noise");
+    v.Integer("samples", n.samples, 0, 1000);
+    v.Choice("aggregate", n.aggregate);
+    v.Number("build_error", n.build_error, {0.0, 1.0}, "");
+    v.Number("push_impulse", n.push_impulse, {0.0, 100.0}, "N s");
+    v.Number("push_rate", n.push_rate, {0.0, 100.0}, "s^-1");
+    v.Number("slope_sigma_deg", n.slope_sigma_deg, {0.0, 5.0}, "degree");
+    v.EndSection();
+  }
+  v.EndSection();
 }
 
 }  // namespace pdw

@@ -10,6 +10,13 @@
 
 namespace pdw {
 
+std::optional<Evaluation> EvaluateTaskUnlessStopped(const EvaluationTask& task, const Config& config,
+                                                    const std::atomic<bool>& stop) {
+  if (task.noise_sample < 0) return EvaluateUnlessStopped(task.genome, config, stop);
+  return EvaluateNoisyUnlessStopped(task.genome, config, {config.evolution.seed, task.individual, task.noise_sample},
+                                    stop);
+}
+
 ThreadBackend::ThreadBackend(int workers) : workers_(std::max(1, workers)) {}
 
 std::string ThreadBackend::Describe() const {
@@ -25,7 +32,7 @@ bool ThreadBackend::EvaluateAll(std::span<const Config> configs, std::span<const
     for (std::size_t k = next++; k < tasks.size() && !stop.load(); k = next++) {
       const EvaluationTask& t = tasks[k];
       assert(t.config >= 0 && static_cast<std::size_t>(t.config) < configs.size());
-      std::optional<Evaluation> r = EvaluateUnlessStopped(t.genome, configs[t.config], stop);
+      std::optional<Evaluation> r = EvaluateTaskUnlessStopped(t, configs[t.config], stop);
       if (!r) {
         gave_up = true;
         return;
@@ -98,11 +105,46 @@ bool RefineLaunches(Population& pop, const std::vector<std::size_t>& todo, const
   return true;
 }
 
+/// evaluation.noise: every individual of `pop` evaluated afresh, its nominal life and K noisy lives
+/// as one batch of tasks (K + 1 per individual, so a backend spreads the samples of one body too).
+/// NOTE: no reuse, of a survivor's result or of a duplicate's: each individual's noise is keyed by
+/// its own id, so that a body that drew lucky noise once does not keep that fitness (a survivor is
+/// judged again with new noise in every generation it lives), and two copies of a genome in a
+/// generation are two independent samples of it, as any other two bodies are.
+bool EvaluateNoisyPopulation(Population& pop, const Config& config, EvaluationBackend& backend,
+                             const std::atomic<bool>& stop, EvaluationCounts& counts) {
+  const NoiseDef& n = config.evaluation.noise;
+  const std::size_t per = static_cast<std::size_t>(n.samples) + 1;
+  std::vector<EvaluationTask> tasks;
+  tasks.reserve(pop.size() * per);
+  for (const Individual& ind : pop) {
+    assert(ind.id >= 0);
+    tasks.push_back({ind.genome, 0, -1, ind.id});
+    for (int k = 0; k < n.samples; ++k) tasks.push_back({ind.genome, 0, k, ind.id});
+  }
+  std::vector<Evaluation> results(tasks.size());
+  if (!tasks.empty() && !backend.EvaluateAll(std::span(&config, 1), tasks, results, stop)) return false;
+  if (stop.load()) return false;
+  std::vector<double> fitness(static_cast<std::size_t>(n.samples));
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    Individual& ind = pop[i];
+    for (int k = 0; k < n.samples; ++k) fitness[static_cast<std::size_t>(k)] = results[i * per + 1 + static_cast<std::size_t>(k)].fitness;
+    ind.result = results[i * per];
+    ind.result.fitness = AggregateNoisyFitness(fitness, n.aggregate);
+    ind.evaluated = true;
+    ind.reused = false;
+  }
+  counts.evaluated = static_cast<int>(pop.size());
+  return true;
+}
+
 }  // namespace
 
 bool EvaluatePopulation(Population& pop, const Population& known, const Config& config,
                         EvaluationBackend& backend, const std::atomic<bool>& stop, EvaluationCounts& counts) {
   counts = {};
+  // NOTE: Validate refuses evolution.refine_launch under noise, so the noisy road needs no refinement.
+  if (config.evaluation.noise.samples > 0) return EvaluateNoisyPopulation(pop, config, backend, stop, counts);
   // Results already known, by genome hash (checked for exact equality, not only the hash).
   std::unordered_multimap<std::uint64_t, const Individual*> seen;
   for (const Individual& k : known) {

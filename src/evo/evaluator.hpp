@@ -6,6 +6,8 @@
 // made by EvaluateUnlessStopped (sim/evaluate.hpp), and is placed at its task's index.
 
 #include <atomic>
+#include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -22,7 +24,17 @@ namespace pdw {
 struct EvaluationTask {
   Genome genome;
   int config = 0;  ///< index into the configs passed to EvaluationBackend::EvaluateAll (>= 0)
+  /// evaluation.noise: -1 for the nominal life (Evaluate); k in [0, samples) for noisy sample k of
+  /// the individual `individual` (EvaluateNoisy, seeded by the config's evolution.seed).
+  /// NOTE: plain numbers, so the task stays trivially copyable: the MPI backend sends it as bytes.
+  int noise_sample = -1;
+  std::int64_t individual = -1;  ///< the individual's id (>= 0 when noise_sample >= 0)
 };
+
+/// The life a task asks for: EvaluateUnlessStopped, or EvaluateNoisyUnlessStopped for a noisy
+/// sample. What every backend runs for each task, so threads and ranks cannot differ.
+std::optional<Evaluation> EvaluateTaskUnlessStopped(const EvaluationTask& task, const Config& config,
+                                                    const std::atomic<bool>& stop);
 
 /// Where evaluations run. Implementations are used from one thread at a time.
 class EvaluationBackend {
@@ -77,6 +89,10 @@ struct EvaluationCounts {
 
 /// Gives every individual without a result one: copied from an identical genome in `known` (the
 /// previous generation) or earlier in `pop`, else evaluated by `backend` (each distinct genome once).
+/// Under evaluation.noise (samples K > 0) nothing is reused and every individual, survivors too, is
+/// evaluated afresh: its nominal life (the result's metrics, gait and limit cycle, what `pdw
+/// simulate` shows) and K noisy lives keyed by its id, whose aggregate is the result's fitness
+/// (docs/search.md, "Noise in evolution").
 /// With evolution.refine_launch, each body just evaluated that QualifiesForRefinement
 /// (evo/refine_batch.hpp) has its launch refined on `backend` (the kind must be registered:
 /// RegisterLaunchRefinement); where the refined genome scores a higher fitness it replaces the

@@ -15,6 +15,9 @@ enum class Purpose : std::uint64_t {
   kAnalysis = 5,  ///< pdw analyze's robustness estimates (src/analysis/robustness.hpp)
   kCmaesSample = 6,   ///< CMA-ES: the normal draws of sample k of a generation (evo/cmaes.hpp)
   kCmaesRestart = 7,  ///< CMA-ES: a run's initial mean (index 1) and BIPOP's regime draws (index 0)
+  /// evaluation.noise: the noisy lives of an individual; generation slot the individual's id, index
+  /// the sample and the kind of noise (sim/noise.hpp, NoiseStream)
+  kEvaluationNoise = 8,
 };
 
 class RandomStream {

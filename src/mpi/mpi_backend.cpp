@@ -473,6 +473,13 @@ void ServeEvaluations(const MpiSession& session, int workers, const std::atomic<
         AbortJob(me + " was sent a task for config " + std::to_string(t.config) + " of " +
                  std::to_string(configs.size()));
       }
+      // evaluation.noise: a noisy sample names its individual, and its config has that many samples.
+      if (t.noise_sample >= 0 &&
+          (t.individual < 0 || t.noise_sample >= configs[static_cast<std::size_t>(t.config)].evaluation.noise.samples)) {
+        AbortJob(me + " was sent noisy sample " + std::to_string(t.noise_sample) + " of individual " +
+                 std::to_string(t.individual) + " for a config with " +
+                 std::to_string(configs[static_cast<std::size_t>(t.config)].evaluation.noise.samples) + " samples");
+      }
     }
     std::vector<Evaluation> results(tasks.size());
     const bool complete = RunListening(

@@ -5,7 +5,9 @@
 // the same observer hooks.
 
 #include <atomic>
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "core/config.hpp"
 #include "core/genome.hpp"
@@ -33,5 +35,29 @@ Evaluation Evaluate(const Genome& genome, const Config& config, SimulationObserv
 std::optional<Evaluation> EvaluateUnlessStopped(const Genome& genome, const Config& config,
                                                 const std::atomic<bool>& stop,
                                                 SimulationObserver* observer = nullptr);
+
+/// Which noisy life of evaluation.noise to live: sample `sample` (in [0, samples)) of the individual
+/// with id `individual` (>= 0, unique in the run) of the run seeded `seed` (sim/noise.hpp, NoiseStream).
+struct NoiseSample {
+  std::uint64_t seed = 0;
+  std::int64_t individual = 0;
+  int sample = 0;
+};
+
+/// One life of `genome` in `config` under config.evaluation.noise, whatever its `samples`: the body
+/// built with build errors, pushed on the torso at random times, on an incline drawn afresh at every
+/// touchdown (docs/search.md, "Noise in evolution"). A pure function of (genome, config, which):
+/// the same bits on any thread or rank. A kind whose size is 0 is not applied at all, so with every
+/// size 0 this is Evaluate's life bit for bit.
+Evaluation EvaluateNoisy(const Genome& genome, const Config& config, const NoiseSample& which);
+
+/// As EvaluateNoisy, giving up between two steps once `stop` is set (nullopt then).
+std::optional<Evaluation> EvaluateNoisyUnlessStopped(const Genome& genome, const Config& config,
+                                                     const NoiseSample& which, const std::atomic<bool>& stop);
+
+/// The fitness of a body judged over noisy lives (evaluation.noise.aggregate): the mean of
+/// `fitness` (as a running mean, so K equal values give that value exactly) or its least value.
+/// `fitness` must not be empty.
+double AggregateNoisyFitness(const std::vector<double>& fitness, NoiseAggregate aggregate);
 
 }  // namespace pdw

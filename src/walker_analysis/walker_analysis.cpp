@@ -19,6 +19,7 @@
 #include "evo/evaluator.hpp"
 #include "evo/trial_batch.hpp"
 #include "sim/evaluate.hpp"
+#include "sim/noise.hpp"
 #include "walker_analysis/trial_codec.hpp"
 #include "walker_analysis/walker_stride_map.hpp"
 
@@ -193,22 +194,17 @@ std::string RobustnessTrial(const RobustnessSetup& s, int index) {
     RandomStream rng = sample(at.basin, kBasinStream);
     passed = BasinTrial(s.f, s.orbit, o.basin_size, s.back, rng);
   } else if (index < at.slope) {
+    // The draw of evaluation.noise's build errors (sim/noise.hpp): what evolution hardens a body
+    // against is what this measures.
     RandomStream rng = sample(at.build, kBuildStream);
-    Genome g = s.genome;
-    for (std::size_t i = 0; i < kGeneCount; ++i) {
-      const GeneBounds& b = s.config.genes[i];
-      if (!b.evolve) continue;
-      const double e = (2.0 * rng.Uniform() - 1.0) * o.build_error * (b.max - b.min);
-      g.values[i] = std::clamp(g.values[i] + e, b.min, b.max);
-    }
+    const Genome g = WithBuildErrors(s.genome, s.config, o.build_error, rng);
     passed = Evaluate(g, s.config).steps >= o.build_steps;
   } else {
     RandomStream rng = sample(at.slope, kSlopeStream);
-    const double sigma = o.slope_sigma_deg * std::numbers::pi / 180.0;
     Eigen::VectorXd x = s.orbit[0];
     passed = true;
     for (int k = 0; passed && k < o.slope_strides; ++k) {
-      const auto next = map.StrideOnSlope(x, map.spec().slope + sigma * NormalDeviate(rng));
+      const auto next = map.StrideOnSlope(x, VariedSlope(map.spec().slope, o.slope_sigma_deg, rng));
       if (next) x = *next;
       else passed = false;
     }

@@ -231,6 +231,24 @@ TEST(MpiEvolve, SameFilesForOneTwoThreeAndFiveRanks) {
   }
 }
 
+// evaluation.noise: a task carries its individual's id and its sample's number (EvaluationTask),
+// and a rank's noisy life is the one a thread makes from them.
+TEST(MpiEvolve, NoisyRunIsTheSameUnderRanks) {
+  constexpr const char* kNoisyRun =
+      "world: {slope_deg: 10}\n"
+      "simulation: {max_time: 2}\n"
+      "evolution: {population: 16, generations: 3, seed: 11}\n"
+      "evaluation: {noise: {samples: 2, build_error: 0.02, push_impulse: 0.5, push_rate: 1, slope_sigma_deg: 0.2}}\n";
+  const fs::path config = WriteConfig("noisy.yaml", kNoisyRun);
+  const fs::path threads = FreshDir("noisy_w1");
+  const auto t = RunCommand(Evolve(config, threads, 1));
+  ASSERT_EQ(t.code, 0) << t.out;
+  const fs::path ranks = FreshDir("noisy_ranks3");
+  const auto r = RunCommand(Mpirun(3) + Evolve(config, ranks, 1));
+  ASSERT_EQ(r.code, 0) << r.out;
+  ExpectSameRun(threads, ranks);
+}
+
 TEST(MpiEvolve, ResumesUnderAnotherRankCountToTheSameFiles) {
   const fs::path config = WriteConfig("longer.yaml", kLongerRun);
   const fs::path& whole = LongerReference();
