@@ -45,7 +45,7 @@ TEST(ConfigNoise, IsReadAndWrittenBack) {
 }
 
 TEST(ConfigNoise, ADefaultSectionIsNotWritten) {
-  EXPECT_EQ(ToYaml(Config::Defaults()).find("evaluation"), std::string::npos);
+  EXPECT_EQ(ToYaml(Config::Defaults()).find("\nevaluation:"), std::string::npos);
   // Given but the default, it is not written either: the resolved file is the one without it.
   const Config c = ParseConfig("evaluation: {noise: {samples: 0}}\n", "noise.yaml");
   EXPECT_EQ(ToYaml(c), ToYaml(Config::Defaults()));

@@ -113,7 +113,7 @@ TEST(EvolutionNoise, ConfigYamlHoldsTheNoiseAndOnlyWhenItIsOn) {
   EXPECT_NE(yaml.find("evaluation:"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("samples: 2"), std::string::npos) << yaml;
   EXPECT_EQ(ParseConfig(yaml, "config.yaml"), Noisy());
-  EXPECT_EQ(ToYaml(Config::Defaults()).find("evaluation"), std::string::npos);
+  EXPECT_EQ(ToYaml(Config::Defaults()).find("\nevaluation:"), std::string::npos);
 }
 
 }  // namespace

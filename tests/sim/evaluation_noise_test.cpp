@@ -7,9 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "sim/evaluate.hpp"
 #include "sim/noise.hpp"
@@ -63,6 +64,11 @@ TEST(EvaluationNoise, EachKindChangesTheReferenceWalkersLife) {
   }
 }
 
+// Pushes of 0.2 N s every 2 s on average and the slope varied by 0.1 degree per step: measured, the
+// 16 lives' mean is 0.850 of the nominal fitness (189.3; lives from 55.5 to 188.8, some cut short by
+// a fall). The band [0.65, 1) holds that with room for about four standard errors of the mean; it
+// fails if the noise is not applied (1 exactly) or is far larger than asked (a push in the wrong
+// unit fells the walker in every life).
 TEST(EvaluationNoise, TheMeanOverManySamplesOfSmallNoiseStaysNearTheNominalFitness) {
   Config c = Reference();
   c.evaluation.noise = {16, NoiseAggregate::kMean, 0.0, 0.2, 0.5, 0.1};
@@ -71,11 +77,9 @@ TEST(EvaluationNoise, TheMeanOverManySamplesOfSmallNoiseStaysNearTheNominalFitne
   std::vector<double> f;
   for (int k = 0; k < 16; ++k) f.push_back(EvaluateNoisy(g, c, {1, 0, k}).fitness);
   const double mean = AggregateNoisyFitness(f, NoiseAggregate::kMean);
-  int differ = 0;
-  for (double x : f) differ += x != nominal;
-  std::printf("nominal %.6g mean %.6g min %.6g max %.6g\n", nominal, mean, *std::min_element(f.begin(), f.end()), *std::max_element(f.begin(), f.end()));
-  EXPECT_EQ(differ, 16);
-  EXPECT_NEAR(mean / nominal, 1.0, 0.0);
+  for (double x : f) EXPECT_NE(x, nominal);
+  EXPECT_GT(mean / nominal, 0.65);
+  EXPECT_LT(mean / nominal, 1.0);
 }
 
 TEST(EvaluationNoise, ALifeIsAPureFunctionOfItsSampleAndDiffersBetweenSamples) {
