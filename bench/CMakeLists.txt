@@ -5,8 +5,11 @@ find_package(benchmark REQUIRED)
 # It calls glFinish itself (BM_FrameStages720p), so it links OSMesa's GL entry points too.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BENCH_OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# libavformat and libavcodec decode the encoder's file back for its PSNR (BM_ConvertAndEncode720p).
+pkg_check_modules(BENCH_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE pdw::render pdw::evo benchmark::benchmark PkgConfig::BENCH_OSMESA pdw_options)
+target_link_libraries(render_bench PRIVATE pdw::render pdw::evo benchmark::benchmark PkgConfig::BENCH_OSMESA
+                      PkgConfig::BENCH_FFMPEG pdw_options)
 target_compile_definitions(render_bench PRIVATE PDW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Report build time of a 32 x 1200 run (docs/benchmarks.md, "## Reports").

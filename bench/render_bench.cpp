@@ -12,8 +12,15 @@
 #include <unistd.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+}
 
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
@@ -192,10 +199,50 @@ void BM_SimulateAndRecord10s(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulateAndRecord10s)->Unit(benchmark::kMillisecond);
 
+// The luma planes of every frame of a video file, decoded (for the encoder's PSNR).
+std::vector<std::vector<std::uint8_t>> DecodeLuma(const std::string& path) {
+  std::vector<std::vector<std::uint8_t>> planes;
+  AVFormatContext* fmt = nullptr;
+  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) return planes;
+  avformat_find_stream_info(fmt, nullptr);
+  const int index = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  const AVCodec* codec = avcodec_find_decoder(fmt->streams[index]->codecpar->codec_id);
+  AVCodecContext* ctx = avcodec_alloc_context3(codec);
+  avcodec_parameters_to_context(ctx, fmt->streams[index]->codecpar);
+  avcodec_open2(ctx, codec, nullptr);
+  AVPacket* pkt = av_packet_alloc();
+  AVFrame* frame = av_frame_alloc();
+  auto receive = [&] {
+    while (avcodec_receive_frame(ctx, frame) == 0) {
+      std::vector<std::uint8_t> y(std::size_t(frame->width) * frame->height);
+      for (int r = 0; r < frame->height; ++r) {
+        std::copy_n(frame->data[0] + std::ptrdiff_t(r) * frame->linesize[0], frame->width, &y[std::size_t(r) * frame->width]);
+      }
+      planes.push_back(std::move(y));
+    }
+  };
+  while (av_read_frame(fmt, pkt) >= 0) {
+    if (pkt->stream_index == index) {
+      avcodec_send_packet(ctx, pkt);
+      receive();
+    }
+    av_packet_unref(pkt);
+  }
+  avcodec_send_packet(ctx, nullptr);
+  receive();
+  av_frame_free(&frame);
+  av_packet_free(&pkt);
+  avcodec_free_context(&ctx);
+  avformat_close_input(&fmt);
+  return planes;
+}
+
 // Colour conversion and x264 alone: 331 frames (the video's count) cycled from 30 rendered ones.
-// Arg: the x264 preset, 0 = superfast (pdw's default), 1 = ultrafast.
+// Arg: the x264 preset, 0 = superfast (pdw's default), 1 = ultrafast, 2 = veryfast. The file's
+// luma PSNR against the frames' own conversion (the encoder's loss alone) and its size are
+// reported beside the CPU, for the preset's quality / size / speed trade.
 void BM_ConvertAndEncode720p(benchmark::State& state) {
-  const char* preset = state.range(0) == 0 ? "superfast" : "ultrafast";
+  const char* preset = state.range(0) == 0 ? "superfast" : state.range(0) == 1 ? "ultrafast" : "veryfast";
   state.SetLabel(preset);
   const pdw::Trajectory walk = ReferenceWalk(10.0, 60.0);
   Renderer renderer(Hd());
@@ -219,9 +266,26 @@ void BM_ConvertAndEncode720p(benchmark::State& state) {
   state.counters["convert_ms_per_frame"] = 1e3 * convert / double(n);
   std::error_code ignored;
   state.counters["file_kB"] = double(std::filesystem::file_size(path, ignored)) / 1e3;
+  // PSNR of the decoded luma against the source frames' luma (RgbToYuv420's, what x264 was given).
+  const auto decoded = DecodeLuma(path);
+  const int w = frames.front().width, h = frames.front().height;
+  std::vector<std::uint8_t> y(std::size_t(w) * h), u(std::size_t(w) * h / 4), v(std::size_t(w) * h / 4);
+  std::uint8_t* planes[3] = {y.data(), u.data(), v.data()};
+  const int strides[3] = {w, w / 2, w / 2};
+  double squared = 0;
+  for (std::size_t i = 0; i < decoded.size(); ++i) {
+    RgbToYuv420(frames[i % frames.size()], planes, strides);
+    for (std::size_t k = 0; k < y.size(); ++k) {
+      const double d = double(decoded[i][k]) - double(y[k]);
+      squared += d * d;
+    }
+  }
+  const double mse = squared / (double(decoded.size()) * double(y.size()));
+  state.counters["luma_psnr_dB"] = mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : 999;
+  state.counters["decoded_frames"] = double(decoded.size());
   std::remove(path.c_str());
 }
-BENCHMARK(BM_ConvertAndEncode720p)->Arg(0)->Arg(1)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_ConvertAndEncode720p)->Arg(0)->Arg(1)->Arg(2)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 BENCHMARK(BM_RenderAndEncodeVideo720p)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 

@@ -90,15 +90,22 @@ void Framebuffer::Read(Image& out) {
 }
 
 void Framebuffer::ReadInto(Image& out, int w, int h, int x, int y) {
+  Resolve(w, h);
+  ReadResolvedInto(out, w, h, x, y);
+}
+
+void Framebuffer::Resolve(int w, int h) {
+  assert(w <= width_ && h <= height_);
+  if (samples_ <= 1) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo_);
+}
+
+void Framebuffer::ReadResolvedInto(Image& out, int w, int h, int x, int y) {
   assert(w <= width_ && h <= height_ && x >= 0 && y >= 0 && x + w <= out.width && y + h <= out.height);
-  if (samples_ > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
-  } else {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_);
-  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, samples_ > 1 ? resolve_fbo_ : ms_fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   // NOTE: RGBA is the renderbuffer's own layout, so Mesa copies it without a conversion pass;
   // dropping alpha here is cheaper than asking GL for RGB.

@@ -22,11 +22,20 @@ class Framebuffer {
   /// Binds the multisampled target for drawing and sets the viewport.
   void Bind();
   /// Resolves the samples and reads the pixels into `out` (resized as needed), top row first.
+  /// NOTE: llvmpipe hands a framebuffer's drawing to its rasteriser threads when another one is
+  /// bound, and a read waits for it; so Renderer::DrawScene draws both framebuffers and resolves
+  /// before it reads either (the plain picture rasterises while the multisampled pass is binned).
   void Read(Image& out);
   /// Resolves and reads the `width` x `height` rectangle at the framebuffer's origin into `out`
-  /// with its top-left corner at (x, y); `out` must hold it.
-  /// NOTE: this is the one place where OpenGL's bottom-up rows are flipped.
+  /// with its top-left corner at (x, y); `out` must hold it. Resolve() then ReadResolvedInto().
   void ReadInto(Image& out, int width, int height, int x, int y);
+  /// Queues the multisample resolve of the `width` x `height` rectangle at the origin (a blit);
+  /// nothing for a plain framebuffer. It does not wait: the next read does.
+  void Resolve(int width, int height);
+  /// Reads the rectangle as ReadInto does, from the resolve target of the last Resolve() (or the
+  /// plain colour buffer); waits for the drawing queued before it.
+  /// NOTE: this is the one place where OpenGL's bottom-up rows are flipped.
+  void ReadResolvedInto(Image& out, int width, int height, int x, int y);
 
   int width() const { return width_; }
   int height() const { return height_; }

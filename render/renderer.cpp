@@ -112,10 +112,11 @@ void Renderer::DrawScene(const Trajectory& trajectory, const std::vector<BodyIns
       scene_->Draw(trajectory.slope_deg, trajectory.geoms, none, camera, w, h, nullptr, &strip);
     }
   }
-  plain_->ReadInto(out, w, h, 0, 0);
   multisample_->Bind();
   scene_->Draw(trajectory.slope_deg, trajectory.geoms, bodies, camera, w, h, &box);
-  multisample_->ReadInto(out, box.width, box.height, box.x, box.y);
+  multisample_->Resolve(box.width, box.height);
+  plain_->ReadResolvedInto(out, w, h, 0, 0);
+  multisample_->ReadResolvedInto(out, box.width, box.height, box.x, box.y);
 }
 
 const Image& Renderer::Frame(const Trajectory& trajectory, const CameraRig& rig, double t, const Overlay& overlay) {

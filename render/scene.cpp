@@ -1,10 +1,14 @@
 #include "render/scene.hpp"
 
+#define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -118,6 +122,74 @@ unsigned CheckerTexture(const SceneStyle& s) {
   return tex;
 }
 
+// The checker computed per pixel, in place of the mipmapped texture above: on llvmpipe the texture's
+// coordinates and lookups were the plain pass's costliest part (docs/benchmarks.md, "session 5").
+// A bilinear lookup in mip level k of a checker whose tiles are whole texels is the checker averaged
+// over a box 2^k texels wide (the same in s and t: bilinear interpolation is separable, and the
+// checker is 0.5 + 0.5 sx sy); the shader averages over a box as wide as the pixel's footprint (the
+// largest texture-space derivative, at least one texel, as the texture's level is chosen), so it
+// gives the texture's picture but for a few levels where the texture switched level.
+// NOTE: the box is not rounded to a power of two (the level): log2 and exp2 per pixel cost more
+// than the texture did. Lighting and the fog coordinate come from the fixed-function vertex stage;
+// the fog is applied here, as the fixed-function fragment stage did (linear in the eye-plane distance).
+constexpr const char* kCheckerShader = R"(
+uniform vec3 light_tile, dark_tile;  // texel colours, 8-bit values / 255
+// The square wave +1 / -1 of period 1 (+1 on [0, 0.5)) averaged over [u - w/2, u + w/2]: the
+// difference of its integral, 0.5 - |fract(x) - 0.5|, at the two ends, over w.
+float Box(float u, float w, float inv_w) {
+  return (abs(fract(u - 0.5 * w) - 0.5) - abs(fract(u + 0.5 * w) - 0.5)) * inv_w;
+}
+void main() {
+  vec2 st = gl_TexCoord[0].st;
+  vec2 dx = abs(dFdx(st)), dy = abs(dFdy(st));
+  float w = max(max(max(dx.x, dx.y), max(dy.x, dy.y)), 1.0 / TEXELS);
+  float inv_w = 1.0 / w;
+  float c = 0.5 + 0.5 * Box(st.s, w, inv_w) * Box(st.t, w, inv_w);
+  vec3 lit = gl_Color.rgb * mix(dark_tile, light_tile, c);
+#ifdef FOG
+  lit = mix(gl_Fog.color.rgb, lit, clamp((gl_Fog.end - gl_FogFragCoord) * gl_Fog.scale, 0.0, 1.0));
+#endif
+  gl_FragColor = vec4(lit, gl_Color.a);
+}
+)";
+
+unsigned CheckerProgram(const SceneStyle& s) {
+  const GLuint shader = glCreateShader(GL_FRAGMENT_SHADER);
+  // The header: the version, the texture's size and whether to fog.
+  const std::string src = "#version 110\n#define TEXELS " + std::to_string(kCheckerTexels) + ".0\n" +
+                          (s.fog ? "#define FOG\n" : "") + kCheckerShader;
+  const char* text = src.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  std::string log(2048, '\0');
+  if (!ok) {
+    glGetShaderInfoLog(shader, GLsizei(log.size()), nullptr, log.data());
+    glDeleteShader(shader);
+    throw std::runtime_error("OpenGL: the checker shader does not compile: " + std::string(log.c_str()));
+  }
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, shader);
+  glLinkProgram(program);
+  glDeleteShader(shader);  // kept alive by the program
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    glGetProgramInfoLog(program, GLsizei(log.size()), nullptr, log.data());
+    glDeleteProgram(program);
+    throw std::runtime_error("OpenGL: the checker shader does not link: " + std::string(log.c_str()));
+  }
+  // The texture's 8-bit texels, so the two checkers give the same colours.
+  auto texel = [](const Rgb& c, int k) { return float(static_cast<unsigned char>(c[k] * 255 + 0.5f)) / 255.0f; };
+  glUseProgram(program);
+  glUniform3f(glGetUniformLocation(program, "light_tile"), texel(s.tile_light, 0), texel(s.tile_light, 1),
+              texel(s.tile_light, 2));
+  glUniform3f(glGetUniformLocation(program, "dark_tile"), texel(s.tile_dark, 0), texel(s.tile_dark, 1),
+              texel(s.tile_dark, 2));
+  glUseProgram(0);
+  return program;
+}
+
 void MultMatrix(const Eigen::Matrix4d& m) { glMultMatrixd(m.data()); }
 
 Eigen::Matrix4d Transform(const Eigen::Vector3d& t, const Eigen::Quaterniond& q) {
@@ -173,7 +245,11 @@ SceneRenderer::SceneRenderer(SceneStyle style) : style_(style) {
   glNewList(lists_ + kCube, GL_COMPILE);
   UnitCube();
   glEndList();
-  checker_ = CheckerTexture(style_);
+  if (style_.checker == CheckerKind::kShader) {
+    checker_program_ = CheckerProgram(style_);
+  } else {
+    checker_ = CheckerTexture(style_);
+  }
   glNewList(lists_ + kIncline, GL_COMPILE);
   Incline(style_);
   glEndList();
@@ -181,7 +257,8 @@ SceneRenderer::SceneRenderer(SceneStyle style) : style_(style) {
 
 SceneRenderer::~SceneRenderer() {
   glDeleteLists(lists_, kListCount);
-  glDeleteTextures(1, &checker_);
+  if (checker_) glDeleteTextures(1, &checker_);
+  if (checker_program_) glDeleteProgram(checker_program_);
 }
 
 namespace {
@@ -369,11 +446,17 @@ void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, c
   glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, none);
   glPushMatrix();
   glTranslated(std::round(target.x() / period) * period, std::round(target.y() / period) * period, 0);
-  glBindTexture(GL_TEXTURE_2D, checker_);
-  glEnable(GL_TEXTURE_2D);
-  glCallList(lists_ + kIncline);
-  glDisable(GL_TEXTURE_2D);
-  glBindTexture(GL_TEXTURE_2D, 0);
+  if (checker_program_) {
+    glUseProgram(checker_program_);
+    glCallList(lists_ + kIncline);
+    glUseProgram(0);
+  } else {
+    glBindTexture(GL_TEXTURE_2D, checker_);
+    glEnable(GL_TEXTURE_2D);
+    glCallList(lists_ + kIncline);
+    glDisable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
   glPopMatrix();
   DrawSky(style_, to_window);
 

@@ -2,8 +2,8 @@
 // Draws a walker scene into the current OpenGL context: a sky gradient, the incline as a large
 // finite checkerboard (tiles of SceneStyle::tile metres, so it shows scale and slope), the bodies
 // from their ODE geometry (boxes, capsules, spheres), and their shadows projected onto the incline.
-// Fixed-function OpenGL 1.x-3.0 compatibility calls only: llvmpipe runs them well and they need no
-// shader sources.
+// Fixed-function OpenGL 1.x-3.0 compatibility calls, but for one small fragment shader that
+// computes the checker (faster on llvmpipe than the texture it replaces; CheckerKind).
 
 #include <array>
 #include <vector>
@@ -14,6 +14,11 @@
 namespace pdw::render {
 
 using Rgb = std::array<float, 3>;  ///< linear 0..1
+
+/// How the incline's checker is coloured: computed per pixel by a fragment shader (what pdw draws)
+/// or looked up in a mipmapped texture (what it drew before session 5; kept to test the shader
+/// against, tests/render/scene_test.cpp). The two give the same picture to a level or two.
+enum class CheckerKind { kShader, kTexture };
 
 /// Colours and sizes of the scene. Defaults give the pictures in docs/renderer.md.
 struct SceneStyle {
@@ -30,6 +35,7 @@ struct SceneStyle {
   /// Skip the bodies' back faces (hidden behind their front faces: the same picture for half the
   /// triangles). Off only to test that claim (tests/render/scene_test.cpp).
   bool cull_back_faces = true;
+  CheckerKind checker = CheckerKind::kShader;
 };
 
 /// One body to draw: its poses (one per Part) and how much it fades to white (0 = full colour).
@@ -73,7 +79,8 @@ class SceneRenderer {
   void DrawBodies(const std::vector<GeomInfo>& geoms, const std::vector<BodyInstance>& bodies, bool shadow) const;
   SceneStyle style_;
   unsigned lists_ = 0;    ///< first of kListCount consecutive display lists
-  unsigned checker_ = 0;  ///< the incline's checker texture
+  unsigned checker_ = 0;          ///< the incline's checker texture (CheckerKind::kTexture), or 0
+  unsigned checker_program_ = 0;  ///< the incline's checker shader (CheckerKind::kShader), or 0
 };
 
 }  // namespace pdw::render

@@ -1,7 +1,10 @@
-// The scene (render/scene.hpp): culling the bodies' back faces leaves the picture as it was.
+// The scene (render/scene.hpp): culling the bodies' back faces leaves the picture as it was, and
+// the checker shader draws the incline as the mipmapped checker texture did.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -47,6 +50,54 @@ TEST(SceneRenderer, CullingBackFacesKeepsThePicture) {
       const long n = DifferingPixels(a, b);
       std::cout << ToString(mode) << " t = " << t << ": " << n << " pixels differ\n";
       EXPECT_LE(n, kMaxDiffering) << ToString(mode) << " at t = " << t;
+    }
+  }
+}
+
+// The largest channel difference and the pixels whose largest channel difference exceeds `levels`.
+struct Difference {
+  int largest = 0;
+  long over = 0;
+};
+Difference ChannelDifference(const Image& a, const Image& b, int levels) {
+  Difference d;
+  for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
+    int m = 0;
+    for (std::size_t k = 0; k < 3; ++k) m = std::max(m, std::abs(int(a.rgb[i + k]) - int(b.rgb[i + k])));
+    d.largest = std::max(d.largest, m);
+    d.over += m > levels;
+  }
+  return d;
+}
+
+// NOTE: the shader averages the checker over a box as wide as the pixel's footprint; the texture
+// over a box of the nearest power of two texels (its mip level), so the two differ by a few levels
+// along tile edges at some distances. Seen at 720p: at most 16 levels in a channel, and at most
+// 1,297 of 921,600 pixels (0.14%) more than 8 levels apart. A box twice as wide puts 4.2% of the
+// pixels more than 8 apart; channels in the wrong order, 45%.
+TEST(SceneRenderer, CheckerShaderDrawsTheMipmappedTexture) {
+  constexpr int kWidth = 1280, kHeight = 720;
+  constexpr int kLargest = 24;                          // the goldens' tolerance (golden_test.cpp)
+  constexpr long kMaxOver8 = kWidth * kHeight / 200;    // 0.5%: 3.5 times the most seen
+  RenderSettings shader;
+  shader.width = kWidth;
+  shader.height = kHeight;
+  RenderSettings texture = shader;
+  texture.style.checker = CheckerKind::kTexture;
+  const Trajectory walk = ReferenceWalk(2.0, 60.0);
+  Renderer with(shader), without(texture);
+  Overlay none;
+  none.enabled = false;
+  for (CameraMode mode : {CameraMode::kTracking, CameraMode::kSide, CameraMode::kFront, CameraMode::kThreeQuarter}) {
+    const CameraRig rig(walk, mode, double(kWidth) / kHeight);
+    for (double t : {0.4, 1.7}) {
+      const Image a = with.Frame(walk, rig, t, none);
+      const Image b = without.Frame(walk, rig, t, none);
+      const Difference d = ChannelDifference(a, b, 8);
+      std::cout << ToString(mode) << " t = " << t << ": largest channel difference " << d.largest << ", " << d.over
+                << " pixels more than 8 levels apart\n";
+      EXPECT_LE(d.largest, kLargest) << ToString(mode) << " at t = " << t;
+      EXPECT_LE(d.over, kMaxOver8) << ToString(mode) << " at t = " << t;
     }
   }
 }
