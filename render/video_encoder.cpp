@@ -50,6 +50,12 @@ void CheckWrite(int code, const char* what, const std::string& path) {
 }
 }  // namespace
 
+bool IsX264Preset(const std::string& name) {
+  const std::string list = std::string(", ") + kX264Presets + ",";
+  return !name.empty() && name.find(',') == std::string::npos && name.find(' ') == std::string::npos &&
+         list.find(", " + name + ",") != std::string::npos;
+}
+
 PDW_VECTOR_CLONES void RgbToYuv420(const Image& img, std::uint8_t* const planes[3], const int strides[3]) {
   assert(img.width % 2 == 0 && img.height % 2 == 0);
   const int w = img.width;

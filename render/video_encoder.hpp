@@ -22,8 +22,18 @@ struct VideoSettings {
   /// file depend on the machine's core count. 3 is what the default gave on the 2 cores pdw is
   /// tuned on, so those files are unchanged; the encoder is not the video's critical path.
   int threads = 3;
-  std::string preset = "superfast";  ///< x264 speed preset (superfast: 2.5x faster than veryfast at 720p, files ~1.8x larger)
+  /// x264 speed preset, one of kX264Presets. NOTE: ultrafast, not superfast (before session 5):
+  /// half the encoder's CPU (5.7 against 11.2 ms a 720p frame) for the same luma PSNR within
+  /// 0.24 dB at the same CRF, in files 1.8 to 2.7 times larger (docs/benchmarks.md, "session 5");
+  /// `pdw render --x264-preset superfast` gives the smaller files.
+  std::string preset = "ultrafast";
 };
+
+/// x264's speed presets, quickest first, as one comma-separated list (for messages).
+inline constexpr const char* kX264Presets =
+    "ultrafast, superfast, veryfast, faster, fast, medium, slow, slower, veryslow, placebo";
+/// Whether `name` is one of kX264Presets.
+bool IsX264Preset(const std::string& name);
 
 /// RGB (full range) to YUV 4:2:0, BT.601 limited range: Y per pixel, U and V from the mean of each
 /// 2 x 2 block, into three planes with the given strides (unit: bytes). `img` must have even sizes.

@@ -41,6 +41,7 @@ struct RenderOptions {
   // Each source option may be given several times: several sources make a side-by-side picture.
   std::vector<std::string> trajectories, genomes, configs, runs, titles;
   std::string out, camera = "tracking";
+  std::string x264_preset = render::VideoSettings{}.preset;
   bool champion = false, filmstrip = false, contact_sheet = false;
   int generation = -1, width = 1280, height = 720, fps = 30, crf = 20, poses = 8;
   double time = std::numeric_limits<double>::quiet_NaN();
@@ -100,6 +101,9 @@ void Validate(const RenderOptions& o, const std::vector<Source>& sources, bool v
   if (o.champion && o.generation >= 0) ThrowInputError("", 0, "--generation", "give --champion or --generation, not both");
   if (video && (o.width % 2 || o.height % 2)) {
     ThrowInputError("", 0, "--width/--height", "an mp4 needs even dimensions (yuv420p), got " + std::to_string(o.width) + "x" + std::to_string(o.height));
+  }
+  if (!render::IsX264Preset(o.x264_preset)) {
+    ThrowInputError("", 0, "--x264-preset", "unknown preset '" + o.x264_preset + "' (expected " + render::kX264Presets + ")");
   }
   if (video && (o.filmstrip || o.contact_sheet)) ThrowInputError("", 0, o.filmstrip ? "--filmstrip" : "--contact-sheet", "makes a picture: use --out FILE.png");
   if (o.filmstrip && o.contact_sheet) ThrowInputError("", 0, "--filmstrip", "give --filmstrip or --contact-sheet, not both");
@@ -200,6 +204,7 @@ int Run(const RenderOptions& o) {
     render::VideoSettings vs;
     vs.fps = o.fps;
     vs.crf = o.crf;
+    vs.preset = o.x264_preset;
     std::vector<render::Renderer::VideoSource> video_sources;
     for (std::size_t i = 0; i < lives.size(); ++i) video_sources.push_back({&lives[i], overlays[i]});
     const long long frames = renderer.Video(video_sources, camera, o.out, vs, o.hold);
@@ -250,6 +255,9 @@ void AddRenderCommand(CLI::App& app, Action& action) {
   AddNumericOption(cmd, "--height", opt->height, "Height in pixels (even for .mp4)", 16, 4320, "px")->capture_default_str();
   AddNumericOption(cmd, "--fps", opt->fps, "Video frames per simulated second", 1, 240)->capture_default_str();
   AddNumericOption(cmd, "--crf", opt->crf, "H.264 quality: 0 lossless .. 51 worst", 0, 51)->capture_default_str();
+  cmd->add_option("--x264-preset", opt->x264_preset,
+                  "H.264 speed preset: ultrafast (quickest, larger files) .. veryslow (smallest files)")
+      ->capture_default_str();
   cmd->add_option("--camera", opt->camera, "tracking, side, front or three-quarter")->capture_default_str();
   // --time's upper bound is simulation.max_time's; the life it falls in is checked once it is known.
   AddNumericOption(cmd, "--time", opt->time, "With a .png: the simulated time to show (default: the end)", 0.0, 3600.0,

@@ -123,6 +123,23 @@ TEST_F(RenderCommand, UnknownCameraIsAnInputError) {
                    "unknown camera 'drone'");
 }
 
+TEST_F(RenderCommand, UnknownX264PresetIsAnInputError) {
+  ExpectInputError("--genome " + genome_ + " --config " + Path("short.yaml") + " --x264-preset quick", Path("x.mp4"),
+                   "--x264-preset: unknown preset 'quick' (expected ultrafast, superfast,");
+  ExpectInputError("--genome " + genome_ + " --config " + Path("short.yaml") + " --x264-preset ultrafast,fast",
+                   Path("x.mp4"), "unknown preset 'ultrafast,fast'");
+}
+
+// The preset reaches x264: superfast codes the same frames into a smaller file than the default.
+TEST_F(RenderCommand, X264PresetReachesTheEncoder) {
+  const std::string args = "--genome " + genome_ + " --config " + Path("short.yaml") + " --width 160 --height 120 --hold 0";
+  const CliRun quick = Pdw(args + " --out " + Path("quick.mp4"));
+  const CliRun small = Pdw(args + " --x264-preset superfast --out " + Path("small.mp4"));
+  ASSERT_EQ(quick.code, 0) << quick.out;
+  ASSERT_EQ(small.code, 0) << small.out;
+  EXPECT_LT(fs::file_size(Path("small.mp4")), fs::file_size(Path("quick.mp4")));
+}
+
 TEST_F(RenderCommand, UnknownOutputTypeIsAnInputError) {
   ExpectInputError("--genome " + genome_ + " --config " + Path("short.yaml"), Path("x.gif"), "must end in .mp4");
 }
