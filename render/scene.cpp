@@ -5,6 +5,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -263,6 +264,51 @@ SceneRenderer::~SceneRenderer() {
 
 namespace {
 
+// The rows [first, last) of a `width` x `height` picture (top row 0) where the incline, the quad of
+// `corners` (slope frame, in order around it) seen through `clip_from_slope`, may leave a pixel
+// uncovered; first == last when it covers every pixel. Conservative by a pixel either way, so that
+// drawing the sky only in these rows changes no pixel.
+std::pair<int, int> UncoveredRows(const Eigen::Matrix4d& clip_from_slope, const std::array<Eigen::Vector3d, 4>& corners,
+                                  int width, int height) {
+  // The quad in clip space, cut by the near plane (z >= -w).
+  std::vector<Eigen::Vector4d> in, poly;
+  for (const Eigen::Vector3d& c : corners) in.push_back(clip_from_slope * c.homogeneous());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const Eigen::Vector4d& a = in[i];
+    const Eigen::Vector4d& b = in[(i + 1) % in.size()];
+    const double da = a.z() + a.w(), db = b.z() + b.w();
+    if (da >= 0) poly.push_back(a);
+    if ((da >= 0) != (db >= 0)) poly.push_back(a + (b - a) * (da / (da - db)));
+  }
+  std::vector<Eigen::Vector2d> px;  // pixels, y down
+  for (const Eigen::Vector4d& v : poly) {
+    if (v.w() <= 0) return {0, height};
+    px.emplace_back((v.x() / v.w() + 1) / 2 * width, (1 - v.y() / v.w()) / 2 * height);
+  }
+  // Whether the horizontal line at y lies inside the polygon across the whole picture (+- 1 px).
+  auto spans = [&](double y) {
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < px.size(); ++i) {
+      const Eigen::Vector2d& a = px[i];
+      const Eigen::Vector2d& b = px[(i + 1) % px.size()];
+      if ((a.y() <= y) == (b.y() <= y)) continue;
+      const double x = a.x() + (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y());
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    return lo <= -1 && hi >= width + 1;
+  };
+  int first = height, last = 0;
+  for (int r = 0; r < height; ++r) {
+    // NOTE: a convex polygon that holds both lines holds the band between them: row r and a pixel
+    // more either way.
+    if (px.size() >= 3 && spans(r - 1.0) && spans(r + 2.0)) continue;
+    first = std::min(first, r);
+    last = r + 1;
+  }
+  return first < last ? std::pair{first, last} : std::pair{0, 0};
+}
+
 // The sky: a vertical gradient at the far plane, drawn after the incline so that the depth test
 // skips the pixels the incline already covers (a full-screen quad is not free on llvmpipe).
 void DrawSky(const SceneStyle& style, const Eigen::Matrix4d& window) {
@@ -376,6 +422,9 @@ void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, c
                          const Camera& camera, int width, int height, const PixelRect* window,
                          const PixelRect* scissor) const {
   const Eigen::Matrix4d to_window = WindowMatrix(window, width, height);
+  // The scissor in force (GL's window coordinates, rows from the bottom of the viewport).
+  PixelRect gl_scissor{0, 0, window ? window->width : width, window ? window->height : height};
+  if (!window && scissor) gl_scissor = {scissor->x, height - scissor->y - scissor->height, scissor->width, scissor->height};
   if (window) {
     // The scissor keeps the clear to the window: the buffer may be larger.
     glViewport(0, 0, window->width, window->height);
@@ -458,7 +507,29 @@ void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, c
     glBindTexture(GL_TEXTURE_2D, 0);
   }
   glPopMatrix();
-  DrawSky(style_, to_window);
+  {
+    // NOTE: only in the rows where the incline may leave a pixel uncovered: elsewhere the sky's
+    // depth test fails on every pixel, but llvmpipe still rasterises them (about 0.6 ms a 720p
+    // frame). A scissor leaves the pixels it keeps as they were.
+    const Eigen::Vector3d shift(std::round(target.x() / period) * period, std::round(target.y() / period) * period, 0);
+    const double hx = kPatchX * style_.tile, hy = kPatchY * style_.tile;
+    const std::array<Eigen::Vector3d, 4> corners{shift + Eigen::Vector3d(-hx, -hy, 0), shift + Eigen::Vector3d(hx, -hy, 0),
+                                                 shift + Eigen::Vector3d(hx, hy, 0), shift + Eigen::Vector3d(-hx, hy, 0)};
+    const Eigen::Matrix4d clip_from_slope = camera.Projection(double(width) / height) * camera.View() * slope;
+    const auto [first, last] =
+        style_.sky_where_uncovered ? UncoveredRows(clip_from_slope, corners, width, height) : std::pair{0, height};
+    // The rows in the viewport's GL coordinates (from its bottom), cut to the scissor in force.
+    const int top = window ? window->y : 0, viewport_height = window ? window->height : height;
+    const int gl_lo = std::max(gl_scissor.y, viewport_height - (last - top));
+    const int gl_hi = std::min(gl_scissor.y + gl_scissor.height, viewport_height - (first - top));
+    if (gl_hi > gl_lo) {
+      glEnable(GL_SCISSOR_TEST);
+      glScissor(gl_scissor.x, gl_lo, gl_scissor.width, gl_hi - gl_lo);
+      DrawSky(style_, to_window);
+    }
+    glScissor(gl_scissor.x, gl_scissor.y, gl_scissor.width, gl_scissor.height);
+    if (!window && !scissor) glDisable(GL_SCISSOR_TEST);
+  }
 
   // NOTE: the bodies' meshes are closed and wound counter-clockwise seen from outside, so their
   // back faces are always hidden: culling them halves the triangles of the multisampled pass (its

@@ -36,6 +36,9 @@ struct SceneStyle {
   /// triangles). Off only to test that claim (tests/render/scene_test.cpp).
   bool cull_back_faces = true;
   CheckerKind checker = CheckerKind::kShader;
+  /// Draw the sky only in the rows where the incline may leave a pixel uncovered (the same picture
+  /// for fewer rasterised pixels). Off only to test that claim (tests/render/scene_test.cpp).
+  bool sky_where_uncovered = true;
 };
 
 /// One body to draw: its poses (one per Part) and how much it fades to white (0 = full colour).

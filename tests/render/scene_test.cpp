@@ -54,6 +54,34 @@ TEST(SceneRenderer, CullingBackFacesKeepsThePicture) {
   }
 }
 
+// NOTE: the sky is drawn only in the rows the incline may leave uncovered (9% of the rows in the
+// tracking view at 720p, none in the front view); a band one row too narrow leaves those pixels as
+// the framebuffer held them (no colour clear), which differs from the sky drawn everywhere.
+TEST(SceneRenderer, SkyOnlyWhereUncoveredKeepsThePicture) {
+  RenderSettings banded;
+  banded.width = 640;
+  banded.height = 360;
+  RenderSettings everywhere = banded;
+  everywhere.style.sky_where_uncovered = false;
+  const Trajectory walk = ReferenceWalk(2.0, 60.0);
+  Renderer with(banded), without(everywhere);
+  Overlay none;
+  none.enabled = false;
+  for (CameraMode mode : {CameraMode::kTracking, CameraMode::kSide, CameraMode::kFront, CameraMode::kThreeQuarter}) {
+    // The whole picture, and a panel of half its width (a side-by-side frame's panel).
+    for (int panels : {1, 2}) {
+      const PanelGrid g = LayoutPanels(panels, banded.width, banded.height);
+      const CameraRig rig(walk, mode, double(g.width) / g.height);
+      for (double t : {0.4, 1.1, 1.7}) {
+        std::vector<PanelView> views(std::size_t(panels), PanelView{&walk, &rig, none});
+        const Image a = with.Frame(views, t);
+        const Image b = without.Frame(views, t);
+        EXPECT_EQ(DifferingPixels(a, b), 0) << ToString(mode) << " at t = " << t << ", " << panels << " panels";
+      }
+    }
+  }
+}
+
 // The largest channel difference and the pixels whose largest channel difference exceeds `levels`.
 struct Difference {
   int largest = 0;
