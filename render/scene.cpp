@@ -1,10 +1,15 @@
 #include "render/scene.hpp"
 
+#define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -118,6 +123,74 @@ unsigned CheckerTexture(const SceneStyle& s) {
   return tex;
 }
 
+// The checker computed per pixel, in place of the mipmapped texture above: on llvmpipe the texture's
+// coordinates and lookups were the plain pass's costliest part (docs/benchmarks.md, "session 5").
+// A bilinear lookup in mip level k of a checker whose tiles are whole texels is the checker averaged
+// over a box 2^k texels wide (the same in s and t: bilinear interpolation is separable, and the
+// checker is 0.5 + 0.5 sx sy); the shader averages over a box as wide as the pixel's footprint (the
+// largest texture-space derivative, at least one texel, as the texture's level is chosen), so it
+// gives the texture's picture but for a few levels where the texture switched level.
+// NOTE: the box is not rounded to a power of two (the level): log2 and exp2 per pixel cost more
+// than the texture did. Lighting and the fog coordinate come from the fixed-function vertex stage;
+// the fog is applied here, as the fixed-function fragment stage did (linear in the eye-plane distance).
+constexpr const char* kCheckerShader = R"(
+uniform vec3 light_tile, dark_tile;  // texel colours, 8-bit values / 255
+// The square wave +1 / -1 of period 1 (+1 on [0, 0.5)) averaged over [u - w/2, u + w/2]: the
+// difference of its integral, 0.5 - |fract(x) - 0.5|, at the two ends, over w.
+float Box(float u, float w, float inv_w) {
+  return (abs(fract(u - 0.5 * w) - 0.5) - abs(fract(u + 0.5 * w) - 0.5)) * inv_w;
+}
+void main() {
+  vec2 st = gl_TexCoord[0].st;
+  vec2 dx = abs(dFdx(st)), dy = abs(dFdy(st));
+  float w = max(max(max(dx.x, dx.y), max(dy.x, dy.y)), 1.0 / TEXELS);
+  float inv_w = 1.0 / w;
+  float c = 0.5 + 0.5 * Box(st.s, w, inv_w) * Box(st.t, w, inv_w);
+  vec3 lit = gl_Color.rgb * mix(dark_tile, light_tile, c);
+#ifdef FOG
+  lit = mix(gl_Fog.color.rgb, lit, clamp((gl_Fog.end - gl_FogFragCoord) * gl_Fog.scale, 0.0, 1.0));
+#endif
+  gl_FragColor = vec4(lit, gl_Color.a);
+}
+)";
+
+unsigned CheckerProgram(const SceneStyle& s) {
+  const GLuint shader = glCreateShader(GL_FRAGMENT_SHADER);
+  // The header: the version, the texture's size and whether to fog.
+  const std::string src = "#version 110\n#define TEXELS " + std::to_string(kCheckerTexels) + ".0\n" +
+                          (s.fog ? "#define FOG\n" : "") + kCheckerShader;
+  const char* text = src.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  std::string log(2048, '\0');
+  if (!ok) {
+    glGetShaderInfoLog(shader, GLsizei(log.size()), nullptr, log.data());
+    glDeleteShader(shader);
+    throw std::runtime_error("OpenGL: the checker shader does not compile: " + std::string(log.c_str()));
+  }
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, shader);
+  glLinkProgram(program);
+  glDeleteShader(shader);  // kept alive by the program
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    glGetProgramInfoLog(program, GLsizei(log.size()), nullptr, log.data());
+    glDeleteProgram(program);
+    throw std::runtime_error("OpenGL: the checker shader does not link: " + std::string(log.c_str()));
+  }
+  // The texture's 8-bit texels, so the two checkers give the same colours.
+  auto texel = [](const Rgb& c, int k) { return float(static_cast<unsigned char>(c[k] * 255 + 0.5f)) / 255.0f; };
+  glUseProgram(program);
+  glUniform3f(glGetUniformLocation(program, "light_tile"), texel(s.tile_light, 0), texel(s.tile_light, 1),
+              texel(s.tile_light, 2));
+  glUniform3f(glGetUniformLocation(program, "dark_tile"), texel(s.tile_dark, 0), texel(s.tile_dark, 1),
+              texel(s.tile_dark, 2));
+  glUseProgram(0);
+  return program;
+}
+
 void MultMatrix(const Eigen::Matrix4d& m) { glMultMatrixd(m.data()); }
 
 Eigen::Matrix4d Transform(const Eigen::Vector3d& t, const Eigen::Quaterniond& q) {
@@ -173,7 +246,11 @@ SceneRenderer::SceneRenderer(SceneStyle style) : style_(style) {
   glNewList(lists_ + kCube, GL_COMPILE);
   UnitCube();
   glEndList();
-  checker_ = CheckerTexture(style_);
+  if (style_.checker == CheckerKind::kShader) {
+    checker_program_ = CheckerProgram(style_);
+  } else {
+    checker_ = CheckerTexture(style_);
+  }
   glNewList(lists_ + kIncline, GL_COMPILE);
   Incline(style_);
   glEndList();
@@ -181,10 +258,56 @@ SceneRenderer::SceneRenderer(SceneStyle style) : style_(style) {
 
 SceneRenderer::~SceneRenderer() {
   glDeleteLists(lists_, kListCount);
-  glDeleteTextures(1, &checker_);
+  if (checker_) glDeleteTextures(1, &checker_);
+  if (checker_program_) glDeleteProgram(checker_program_);
 }
 
 namespace {
+
+// The rows [first, last) of a `width` x `height` picture (top row 0) where the incline, the quad of
+// `corners` (slope frame, in order around it) seen through `clip_from_slope`, may leave a pixel
+// uncovered; first == last when it covers every pixel. Conservative by a pixel either way, so that
+// drawing the sky only in these rows changes no pixel.
+std::pair<int, int> UncoveredRows(const Eigen::Matrix4d& clip_from_slope, const std::array<Eigen::Vector3d, 4>& corners,
+                                  int width, int height) {
+  // The quad in clip space, cut by the near plane (z >= -w).
+  std::vector<Eigen::Vector4d> in, poly;
+  for (const Eigen::Vector3d& c : corners) in.push_back(clip_from_slope * c.homogeneous());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const Eigen::Vector4d& a = in[i];
+    const Eigen::Vector4d& b = in[(i + 1) % in.size()];
+    const double da = a.z() + a.w(), db = b.z() + b.w();
+    if (da >= 0) poly.push_back(a);
+    if ((da >= 0) != (db >= 0)) poly.push_back(a + (b - a) * (da / (da - db)));
+  }
+  std::vector<Eigen::Vector2d> px;  // pixels, y down
+  for (const Eigen::Vector4d& v : poly) {
+    if (v.w() <= 0) return {0, height};
+    px.emplace_back((v.x() / v.w() + 1) / 2 * width, (1 - v.y() / v.w()) / 2 * height);
+  }
+  // Whether the horizontal line at y lies inside the polygon across the whole picture (+- 1 px).
+  auto spans = [&](double y) {
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < px.size(); ++i) {
+      const Eigen::Vector2d& a = px[i];
+      const Eigen::Vector2d& b = px[(i + 1) % px.size()];
+      if ((a.y() <= y) == (b.y() <= y)) continue;
+      const double x = a.x() + (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y());
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    return lo <= -1 && hi >= width + 1;
+  };
+  int first = height, last = 0;
+  for (int r = 0; r < height; ++r) {
+    // NOTE: a convex polygon that holds both lines holds the band between them: row r and a pixel
+    // more either way.
+    if (px.size() >= 3 && spans(r - 1.0) && spans(r + 2.0)) continue;
+    first = std::min(first, r);
+    last = r + 1;
+  }
+  return first < last ? std::pair{first, last} : std::pair{0, 0};
+}
 
 // The sky: a vertical gradient at the far plane, drawn after the incline so that the depth test
 // skips the pixels the incline already covers (a full-screen quad is not free on llvmpipe).
@@ -299,6 +422,9 @@ void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, c
                          const Camera& camera, int width, int height, const PixelRect* window,
                          const PixelRect* scissor) const {
   const Eigen::Matrix4d to_window = WindowMatrix(window, width, height);
+  // The scissor in force (GL's window coordinates, rows from the bottom of the viewport).
+  PixelRect gl_scissor{0, 0, window ? window->width : width, window ? window->height : height};
+  if (!window && scissor) gl_scissor = {scissor->x, height - scissor->y - scissor->height, scissor->width, scissor->height};
   if (window) {
     // The scissor keeps the clear to the window: the buffer may be larger.
     glViewport(0, 0, window->width, window->height);
@@ -369,13 +495,41 @@ void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, c
   glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, none);
   glPushMatrix();
   glTranslated(std::round(target.x() / period) * period, std::round(target.y() / period) * period, 0);
-  glBindTexture(GL_TEXTURE_2D, checker_);
-  glEnable(GL_TEXTURE_2D);
-  glCallList(lists_ + kIncline);
-  glDisable(GL_TEXTURE_2D);
-  glBindTexture(GL_TEXTURE_2D, 0);
+  if (checker_program_) {
+    glUseProgram(checker_program_);
+    glCallList(lists_ + kIncline);
+    glUseProgram(0);
+  } else {
+    glBindTexture(GL_TEXTURE_2D, checker_);
+    glEnable(GL_TEXTURE_2D);
+    glCallList(lists_ + kIncline);
+    glDisable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
   glPopMatrix();
-  DrawSky(style_, to_window);
+  {
+    // NOTE: only in the rows where the incline may leave a pixel uncovered: elsewhere the sky's
+    // depth test fails on every pixel, but llvmpipe still rasterises them (about 0.6 ms a 720p
+    // frame). A scissor leaves the pixels it keeps as they were.
+    const Eigen::Vector3d shift(std::round(target.x() / period) * period, std::round(target.y() / period) * period, 0);
+    const double hx = kPatchX * style_.tile, hy = kPatchY * style_.tile;
+    const std::array<Eigen::Vector3d, 4> corners{shift + Eigen::Vector3d(-hx, -hy, 0), shift + Eigen::Vector3d(hx, -hy, 0),
+                                                 shift + Eigen::Vector3d(hx, hy, 0), shift + Eigen::Vector3d(-hx, hy, 0)};
+    const Eigen::Matrix4d clip_from_slope = camera.Projection(double(width) / height) * camera.View() * slope;
+    const auto [first, last] =
+        style_.sky_where_uncovered ? UncoveredRows(clip_from_slope, corners, width, height) : std::pair{0, height};
+    // The rows in the viewport's GL coordinates (from its bottom), cut to the scissor in force.
+    const int top = window ? window->y : 0, viewport_height = window ? window->height : height;
+    const int gl_lo = std::max(gl_scissor.y, viewport_height - (last - top));
+    const int gl_hi = std::min(gl_scissor.y + gl_scissor.height, viewport_height - (first - top));
+    if (gl_hi > gl_lo) {
+      glEnable(GL_SCISSOR_TEST);
+      glScissor(gl_scissor.x, gl_lo, gl_scissor.width, gl_hi - gl_lo);
+      DrawSky(style_, to_window);
+    }
+    glScissor(gl_scissor.x, gl_scissor.y, gl_scissor.width, gl_scissor.height);
+    if (!window && !scissor) glDisable(GL_SCISSOR_TEST);
+  }
 
   // NOTE: the bodies' meshes are closed and wound counter-clockwise seen from outside, so their
   // back faces are always hidden: culling them halves the triangles of the multisampled pass (its
