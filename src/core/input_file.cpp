@@ -1,5 +1,7 @@
 #include "core/input_file.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <filesystem>
 #include <iterator>
@@ -22,8 +24,12 @@ std::string ReadInputFile(const std::string& path, const std::string& what, std:
   if (status.type() == fs::file_type::directory) {
     ThrowInputError(path, 0, "", "is a directory; expected a " + what + " file");
   }
+  errno = 0;  // so that a failed open leaves its own reason there (EACCES, most often), not an older one
   std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowInputError(path, 0, "", "cannot open the " + what + " file (no permission?)");
+  if (!in) {
+    const int reason = errno;
+    ThrowInputError(path, 0, "", "cannot open the " + what + " file (" + (reason != 0 ? std::strerror(reason) : "unreadable") + ")");
+  }
   // Read one byte past the cap, so a file of exactly max_bytes is accepted and a longer one is not.
   std::string text;
   std::vector<char> buffer(1 << 16);

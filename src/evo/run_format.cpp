@@ -4,11 +4,15 @@
 #include <cassert>
 #include <charconv>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <sstream>
+#include <system_error>
 
 #include "core/input_error.hpp"
 
@@ -254,14 +258,31 @@ std::size_t ColumnIndex(std::span<const ColumnSpec* const> columns, std::string_
   return 0;
 }
 
+namespace {
+
+/// The refusal of a run file that could not be opened: a missing one suggests the wrong folder, an
+/// existing one names the system's reason (no permission, most often), so a user knows which to fix.
+[[noreturn]] void RefuseUnopenedRunFile(const std::string& path) {
+  const int reason = errno;  // NOTE: read first: the filesystem query below may set errno itself
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    ThrowInputError(path, 0, "", "cannot open the run file (is this a run directory written by pdw evolve?)");
+  }
+  ThrowInputError(path, 0, "", std::string("cannot open the run file (") +
+                                   (reason != 0 ? std::strerror(reason) : "unreadable") + ")");
+}
+
+}  // namespace
+
 void CsvFail(const std::string& path, const CsvRecord& row, std::string_view column, const std::string& what) {
   ThrowInputError(path, row.line, std::string(column), what);
 }
 
 void ReadRunCsv(const std::string& path, std::span<const ColumnSpec* const> columns,
                 const std::function<void(const CsvRecord&)>& on_row, std::uintmax_t max_bytes) {
+  errno = 0;  // so that a failed open leaves its own reason there, not an older one
   std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowInputError(path, 0, "", "cannot open the run file (is this a run directory written by pdw evolve?)");
+  if (!in) RefuseUnopenedRunFile(path);
   std::string expected;
   for (const ColumnSpec* c : columns) (expected += expected.empty() ? "" : ",") += c->name;
 
@@ -534,8 +555,9 @@ class ChampionReader {
 }  // namespace
 
 ChampionRecord ReadChampion(const std::string& path) {
+  errno = 0;  // so that a failed open leaves its own reason there, not an older one
   std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowInputError(path, 0, "", "cannot open the run file (is this a run directory written by pdw evolve?)");
+  if (!in) RefuseUnopenedRunFile(path);
   // A champion file is a few kilobytes; refuse a huge one before reading it into memory.
   constexpr std::streamoff kMaxBytes = 1 << 20;
   in.seekg(0, std::ios::end);

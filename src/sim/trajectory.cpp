@@ -1,7 +1,9 @@
 #include "sim/trajectory.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <istream>
@@ -262,8 +264,12 @@ Trajectory ReadTrajectory(std::istream& in, const std::string& source) {
 
 Trajectory ReadTrajectory(const std::string& path) {
   if (std::filesystem::is_directory(path)) ThrowInputError(path, 0, "", "is a directory, not a trajectory file");
+  errno = 0;  // so that a failed open leaves its own reason there, not an older one
   std::ifstream in(path);
-  if (!in) ThrowInputError(path, 0, "", "cannot open the trajectory file");
+  if (!in) {
+    const int reason = errno;
+    ThrowInputError(path, 0, "", std::string("cannot open the trajectory file (") + (reason != 0 ? std::strerror(reason) : "unreadable") + ")");
+  }
   return ReadTrajectory(in, path);
 }
 

@@ -6,8 +6,10 @@
 // tests/hostile/README.md describes the format.
 
 #include <fcntl.h>
+#include <grp.h>
 #include <signal.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -53,6 +55,7 @@ struct Case {
   std::vector<Directive> checks;  ///< absent / present / contains / lacks
   long long file_size_limit = -1; ///< `limit file_size N`: RLIMIT_FSIZE of pdw (bytes); -1: none
   int stderr_lines = 1;           ///< `lines N`: a failure after the command began (a banner first)
+  bool unprivileged = false;      ///< `user unprivileged`: pdw runs as a user whom file modes bind
 };
 
 int HexDigit(char c) {
@@ -154,6 +157,9 @@ std::vector<Case> LoadCases() {
       } else if (d.name == "limit") {
         if (d.args.size() != 2 || d.args[0] != "file_size") throw std::runtime_error(where + ": limit file_size BYTES");
         c.file_size_limit = std::stoll(d.args[1]);
+      } else if (d.name == "user") {
+        if (d.args.size() != 1 || d.args[0] != "unprivileged") throw std::runtime_error(where + ": user unprivileged");
+        c.unprivileged = true;
       } else if (d.name == "message") {
         if (d.args.size() != 1) throw std::runtime_error(where + ": message \"TEXT\"");
         c.message = d.args[0];
@@ -201,19 +207,74 @@ struct Outcome {
   std::string out, err;
 };
 
+/// The pdw the corpus runs. NOTE: PDW_HOSTILE_PDW runs it against another pdw (an older build, to
+/// see that a case fails where the defect is); the default is the pdw built beside this test.
+std::string PdwBinary() {
+  const char* other = std::getenv("PDW_HOSTILE_PDW");
+  return other && *other ? other : PDW_BINARY;
+}
+
+/// How pdw is started: a file size limit, and for `user unprivileged` another user, with the binary
+/// and the environment that user can reach.
+struct RunAs {
+  long long file_size_limit = -1;     ///< RLIMIT_FSIZE in bytes; -1: none
+  int uid = -1, gid = -1;             ///< the user and group to become; -1: stay who we are
+  fs::path binary;                    ///< the pdw to start; empty: PdwBinary()
+  std::vector<std::string> environment;  ///< with uid >= 0: the whole environment pdw gets
+};
+
+/// For `user unprivileged` when the test runs as root (as in CI containers), where file modes bind
+/// nobody: pdw runs as the user `nobody` (65534), owner of the case's folder, so a mode of 0555 or
+/// 0000 refuses it as it refuses any user. The source and build trees may lie where that user cannot
+/// go (/root is 0700), so the binary and the sanitizers' suppression files it needs are copied into
+/// the corpus's own folder, which it can reach. As another user, the modes bind already: nothing to do.
+RunAs Unprivileged(const fs::path& dir, const fs::path& root, long long file_size_limit) {
+  RunAs as;
+  as.file_size_limit = file_size_limit;
+  if (geteuid() != 0) return as;
+  as.uid = as.gid = 65534;
+  fs::permissions(root, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                            fs::perms::others_read | fs::perms::others_exec);
+  as.binary = root / "pdw-unprivileged";
+  if (!fs::exists(as.binary)) fs::copy_file(PdwBinary(), as.binary);
+  fs::permissions(as.binary, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                 fs::perms::others_read | fs::perms::others_exec);
+  for (char** e = environ; *e != nullptr; ++e) {
+    std::string entry = *e;
+    // ASAN_OPTIONS=...:suppressions=/path/file:... -> a copy of the file in `root`.
+    const std::size_t at = entry.find("suppressions=");
+    if (entry.find("SAN_OPTIONS=") != std::string::npos && at != std::string::npos) {
+      const std::size_t from = at + std::string("suppressions=").size();
+      const std::size_t to = std::min(entry.find(':', from), entry.size());
+      const fs::path original = entry.substr(from, to - from);
+      const fs::path copy = root / ("suppressions-" + original.filename().string());
+      if (!fs::exists(copy)) fs::copy_file(original, copy);
+      entry.replace(from, to - from, copy.string());
+    }
+    as.environment.push_back(entry);
+  }
+  // The case's folder and everything in it belong to that user; the modes the case gave stay.
+  if (lchown(dir.c_str(), 65534, 65534) != 0) throw std::runtime_error("cannot hand the case's folder to nobody");
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+    if (lchown(it->path().c_str(), 65534, 65534) != 0) throw std::runtime_error("cannot hand " + it->path().string() + " to nobody");
+  }
+  return as;
+}
+
 /// Runs pdw with `args` in `cwd` (execv: no shell ever sees the words), stdin from /dev/null. With a
 /// `file_size_limit` (bytes), no file pdw writes may grow beyond it: a write past it fails with EFBIG
 /// as on a full disk (SIGXFSZ, which would kill pdw instead, is ignored).
 Outcome RunPdw(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& out_file, const fs::path& err_file,
-               long long file_size_limit = -1) {
-  // NOTE: PDW_HOSTILE_PDW runs the corpus against another pdw (an older build, to see that a case
-  // fails where the defect is); the default is the pdw built beside this test.
-  const char* other = std::getenv("PDW_HOSTILE_PDW");
-  std::vector<std::string> argv{other && *other ? other : PDW_BINARY};
+               const RunAs& as = {}) {
+  std::vector<std::string> argv{as.binary.empty() ? PdwBinary() : as.binary.string()};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> c_argv;
   for (std::string& a : argv) c_argv.push_back(a.data());
   c_argv.push_back(nullptr);
+  std::vector<std::string> env = as.environment;
+  std::vector<char*> c_env;
+  for (std::string& e : env) c_env.push_back(e.data());
+  c_env.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) return {};
   if (pid == 0) {
@@ -224,13 +285,21 @@ Outcome RunPdw(const std::vector<std::string>& args, const fs::path& cwd, const 
     dup2(in, 0);
     dup2(out, 1);
     dup2(err, 2);
-    if (file_size_limit >= 0) {
+    if (as.file_size_limit >= 0) {
       // NOTE: the limit holds for stdout and stderr too; a case's limit leaves room for the line.
       signal(SIGXFSZ, SIG_IGN);
-      const rlimit limit{static_cast<rlim_t>(file_size_limit), static_cast<rlim_t>(file_size_limit)};
+      const rlimit limit{static_cast<rlim_t>(as.file_size_limit), static_cast<rlim_t>(as.file_size_limit)};
       if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(126);
     }
-    execv(c_argv[0], c_argv.data());
+    if (as.uid >= 0) {
+      // The group first: once the user is dropped, the group can no longer be changed.
+      if (setgroups(0, nullptr) != 0 || setgid(static_cast<gid_t>(as.gid)) != 0 || setuid(static_cast<uid_t>(as.uid)) != 0) _exit(126);
+    }
+    if (as.uid >= 0) {
+      execve(c_argv[0], c_argv.data(), c_env.data());
+    } else {
+      execv(c_argv[0], c_argv.data());
+    }
     _exit(127);
   }
   // A case that hangs fails instead of holding up the suite (ctest's TIMEOUT is the outer bound).
@@ -275,6 +344,9 @@ void Give(const Directive& g, const fs::path& dir, const fs::path& logs) {
     fs::create_symlink(arg(1), at(0));
   } else if (g.name == "hardlink") {
     fs::create_hard_link(at(1), at(0));
+  } else if (g.name == "mode") {
+    // An octal mode, e.g. 0555 (a folder nobody may write into) or 0000 (a file nobody may read).
+    fs::permissions(at(0), static_cast<fs::perms>(std::stoi(arg(1), nullptr, 8)));
   } else if (g.name == "run") {
     reports::SyntheticRunDef def;
     if (g.args.size() >= 3) {
@@ -338,7 +410,10 @@ TEST_P(Hostile, Case) {
 
   std::vector<std::string> args;
   for (const std::string& a : c.argv) args.push_back(Expand(a, dir));
-  const Outcome r = RunPdw(args, dir, logs / "stdout", logs / "stderr", c.file_size_limit);
+  RunAs as;
+  as.file_size_limit = c.file_size_limit;
+  if (c.unprivileged) as = Unprivileged(dir, root, c.file_size_limit);
+  const Outcome r = RunPdw(args, dir, logs / "stdout", logs / "stderr", as);
   const std::string said = "stdout: " + Show(r.out) + "\nstderr: " + Show(r.err);
 
   EXPECT_EQ(r.code, c.exit_code) << said;
@@ -393,6 +468,12 @@ TEST_P(Hostile, Case) {
     }
   }
   if (!HasFailure()) {
+    // A case may have made a folder read-only (`given mode`): give it back to its owner first, or
+    // a user other than root could not empty it.
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      if (it->is_directory(ec) && !it->is_symlink(ec)) fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, ec);
+    }
     fs::remove_all(dir);
     fs::remove_all(logs);
   }
