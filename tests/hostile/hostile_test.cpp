@@ -364,10 +364,12 @@ void Give(const Directive& g, const fs::path& dir, const fs::path& logs) {
   }
 }
 
-/// Every regular file under `dir` (symlinks followed for content), by path relative to `dir`.
+/// Every regular file under `dir` (symlinks followed for content), by path relative to `dir`. NOTE: a
+/// folder a case made unreadable (`given mode`) is passed over when the suite does not run as root,
+/// which alone can look inside it; as root (CI) every file is taken.
 std::map<std::string, std::string> Snapshot(const fs::path& dir) {
   std::map<std::string, std::string> files;
-  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+  for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied); it != fs::recursive_directory_iterator(); ++it) {
     std::error_code ec;
     if (fs::is_regular_file(it->path(), ec)) files[fs::relative(it->path(), dir).string()] = ReadAll(it->path());
   }
@@ -398,11 +400,15 @@ class Hostile : public ::testing::TestWithParam<Case> {};
 TEST_P(Hostile, Case) {
   const Case& c = GetParam();
   SCOPED_TRACE(c.file + ":" + std::to_string(c.line) + ": [" + c.name + "]");
-  const fs::path root = fs::temp_directory_path() / ("pdw_hostile_" + std::to_string(getpid()));
+  // NOTE: a fresh folder of its own for every case (mkdtemp), not one named after the process: a
+  // failed case's folder is kept to look into, and a later process given the same pid must not
+  // find it in its way (nor remove it).
+  std::string root_name = (fs::temp_directory_path() / "pdw_hostile_XXXXXX").string();
+  ASSERT_NE(mkdtemp(root_name.data()), nullptr) << "cannot make a folder in " << fs::temp_directory_path();
+  const fs::path root = root_name;
+  SCOPED_TRACE("the case's folder: " + root.string());
   const fs::path dir = root / c.name;
   const fs::path logs = root / (c.name + ".logs");
-  fs::remove_all(dir);
-  fs::remove_all(logs);
   fs::create_directories(dir);
   fs::create_directories(logs);
   for (const Directive& g : c.given) Give(g, dir, logs);
@@ -441,7 +447,7 @@ TEST_P(Hostile, Case) {
     }
   }
   // An injected command in the corpus always creates a file named PWNED somewhere in {dir}.
-  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+  for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied); it != fs::recursive_directory_iterator(); ++it) {
     EXPECT_NE(it->path().filename().string(), "PWNED") << "a command ran: " << Show(it->path().string());
   }
   for (const Directive& d : c.checks) {
@@ -474,8 +480,7 @@ TEST_P(Hostile, Case) {
     for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
       if (it->is_directory(ec) && !it->is_symlink(ec)) fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, ec);
     }
-    fs::remove_all(dir);
-    fs::remove_all(logs);
+    fs::remove_all(root);
   }
 }
 
