@@ -9,7 +9,9 @@ target_compile_definitions(hostile_tests PRIVATE
   PDW_BINARY="$<TARGET_FILE:pdw>"
   PDW_HOSTILE_CASES="${CMAKE_CURRENT_SOURCE_DIR}/cases"
   # sanitizer_test.cpp: whether this build has UBSan (the asan preset), whose reports must be fatal.
-  PDW_SANITIZE_UNDEFINED=$<IF:$<STREQUAL:${PDW_SANITIZE},address>,1,0>)
+  PDW_SANITIZE_UNDEFINED=$<IF:$<STREQUAL:${PDW_SANITIZE},address>,1,0>
+  # hostile_test.cpp: the tsan preset, under which a file-size limit kills pdw at start-up.
+  PDW_SANITIZE_THREAD=$<IF:$<STREQUAL:${PDW_SANITIZE},thread>,1,0>)
 add_dependencies(hostile_tests pdw)
 # Adding a case changes no source file: rerun discovery whenever a .cases file changes.
 file(GLOB _hostile_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.cases)

@@ -400,6 +400,14 @@ class Hostile : public ::testing::TestWithParam<Case> {};
 TEST_P(Hostile, Case) {
   const Case& c = GetParam();
   SCOPED_TRACE(c.file + ":" + std::to_string(c.line) + ": [" + c.name + "]");
+#if PDW_SANITIZE_THREAD
+  // NOTE: GCC 12's ThreadSanitizer runtime dies of SIGBUS in its own MemoryAccessRange while
+  // libLLVM's static constructors run, before main, when RLIMIT_FSIZE is as small as the corpus's
+  // (4 kB: exit 66; with 1 MiB the same pdw runs and refuses as it should; the asan and plain
+  // builds run with 4 kB): the limit defeats the sanitizer's runtime, not pdw.
+  // These cases run in the default and asan builds (docs/sanitizers.md).
+  if (c.file_size_limit >= 0) GTEST_SKIP() << "a file-size limit stops ThreadSanitizer's runtime at start-up";
+#endif
   // NOTE: a fresh folder of its own for every case (mkdtemp), not one named after the process: a
   // failed case's folder is kept to look into, and a later process given the same pid must not
   // find it in its way (nor remove it).
