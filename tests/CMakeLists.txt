@@ -62,6 +62,13 @@ if(PDW_SANITIZE STREQUAL "thread")
 elseif(PDW_SANITIZE STREQUAL "address")
   set(PDW_SANITIZER_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endif()
+# The reports' and renderer's tests start pdw, Mesa and a headless browser: about 10 times slower
+# under a sanitizer, where one (ReportBrowser) took 119 s of its 120 on a shared machine. Their
+# time limits are scaled there; the checks are the same.
+set(PDW_SLOW_TEST_TIMEOUT 120)
+if(PDW_SANITIZE)
+  set(PDW_SLOW_TEST_TIMEOUT 600)
+endif()
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${PDW_SANITIZER_TEST_ENV}")
 add_subdirectory(reports)
 add_subdirectory(render)  # render_tests (tests/render/)

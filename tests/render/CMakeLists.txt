@@ -26,4 +26,4 @@ target_compile_definitions(render_tests PRIVATE
 add_dependencies(render_tests pdw)
 # PDW_SANITIZER_TEST_ENV (tests/CMakeLists.txt): the suppressions for Mesa and ODE under sanitizers.
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 120 LABELS render ENVIRONMENT "${PDW_SANITIZER_TEST_ENV}")
+                     PROPERTIES TIMEOUT ${PDW_SLOW_TEST_TIMEOUT} LABELS render ENVIRONMENT "${PDW_SANITIZER_TEST_ENV}")

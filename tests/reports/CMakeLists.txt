@@ -16,4 +16,4 @@ target_link_libraries(reports_tests PRIVATE pdw::reports pdw::reports_synthetic 
 target_include_directories(reports_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(reports_tests PRIVATE PDW_BINARY="$<TARGET_FILE:pdw>" PDW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(reports_tests pdw)
-gtest_discover_tests(reports_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 ENVIRONMENT "${PDW_SANITIZER_TEST_ENV}")
+gtest_discover_tests(reports_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${PDW_SLOW_TEST_TIMEOUT} ENVIRONMENT "${PDW_SANITIZER_TEST_ENV}")
