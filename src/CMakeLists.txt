@@ -104,6 +104,6 @@ target_link_libraries(pdw_walker_analysis PUBLIC pdw::sim pdw::analysis pdw::evo
 # evaluator (pdw::evo) hands it work as a trial kind by name, so evo does not link it.
 # NOTE: NLopt::nlopt, the C library: nlopt.hpp is a header-only wrapper of its C interface.
 find_package(NLopt REQUIRED CONFIG)
-add_library(pdw_refine refine/launch_refinement.cpp)
+add_library(pdw_refine refine/launch_refinement.cpp refine/champion_certification.cpp)
 add_library(pdw::refine ALIAS pdw_refine)
 target_link_libraries(pdw_refine PUBLIC pdw::walker_analysis pdw::evo PRIVATE NLopt::nlopt pdw_options)

@@ -41,9 +41,11 @@ add_executable(core_tests
   evo/map_elites_test.cpp
   evo/cmaes_test.cpp
   evo/search_ga_test.cpp
+  evo/ga_restart_test.cpp
   evo/search_cmaes_test.cpp
   evo/search_map_elites_test.cpp
   refine/launch_refinement_test.cpp
+  refine/champion_certification_test.cpp
 )
 target_link_libraries(core_tests PRIVATE pdw::evo pdw::refine pdw::test_support GTest::gtest pdw_options)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

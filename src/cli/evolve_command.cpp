@@ -15,6 +15,7 @@
 #include "core/input_error.hpp"
 #include "evo/evaluator.hpp"
 #include "evo/evolution.hpp"
+#include "refine/champion_certification.hpp"
 
 namespace pdw::cli {
 namespace {
@@ -82,6 +83,16 @@ int RunEvolution(const EvolveArgs& args, EvaluationBackend& backend) {
                  static_cast<unsigned long long>(config.evolution.seed), backend.Describe().c_str(),
                  o.resume ? ", resuming" : "");
   };
+  if (config.evolution.certify_top > 0) {
+    // evolution.certify_top: the gait analysis of each candidate, on this thread (a few hundred
+    // strides each; docs/search.md, "The certified champion").
+    hooks.certify = [&config](const Individual& ind) {
+      const WalkerAnalysis a = CertifyingAnalysis(ind.genome, config);
+      std::fprintf(stderr, "pdw evolve: certifying body %lld (fitness %.6g): %s\n", static_cast<long long>(ind.id),
+                   ind.result.fitness, CertificationSummary(a).c_str());
+      return IsCertifiedChampion(a);
+    };
+  }
   const EvolveOutcome r = Evolve(config, o, backend, g_stop, hooks);
   if (r.already_finished) {
     std::fprintf(stderr, "pdw evolve: the run is already complete (%s)\n", r.stop_reason.c_str());

@@ -216,6 +216,17 @@ struct EvolutionDef {
   /// the refined genome replaces it when it scores a higher fitness.
   bool refine_launch = false;          ///< refine the launch of bodies that take a few steps (default off)
   int refine_evaluations = 30;         ///< the optimiser's budget of short simulations per body (range [4, 10000])
+  /// GA restarts (docs/search.md, "GA restarts"): when the best fitness of the GA's current
+  /// population line has not risen by 1% for this many generations and none of its bodies has lived
+  /// to the timer, the next generation is drawn afresh, uniformly within the ranges; the champion
+  /// (the run's best ever) is kept by the run, not re-inserted. CMA-ES and MAP-Elites ignore it.
+  int restart_stall = 0;               ///< generations without a rise before a GA restart (range [0, 1000000]; 0: never)
+  /// The certified champion (docs/search.md, "The certified champion"): when a stop rule ends the
+  /// run, up to this many distinct bodies, the run's best ever and then the last generation's by
+  /// fitness, each with at least 20 class steps, are certified by the gait analysis (pdw analyze
+  /// without robustness), and the fittest certified one becomes the champion; none certified
+  /// leaves the champion the fittest ever.
+  int certify_top = 0;                 ///< bodies certified at the end (range [0, 1000]; 0: none, the champion is the fittest)
   MapElitesDef map_elites;             ///< evolution.map_elites.*: the archive and its variation
   bool operator==(const EvolutionDef&) const = default;
 };

@@ -8,6 +8,7 @@
 
 #include "core/input_error.hpp"
 #include "evo/cmaes_search.hpp"
+#include "evo/ga_search.hpp"
 #include "evo/map_elites.hpp"
 #include "evo/run_directory.hpp"
 #include "evo/run_format.hpp"
@@ -22,13 +23,20 @@ using nlohmann::json;
 json GaSave(const RunState& state) {
   json pop = json::array();
   for (const Individual& ind : state.population) pop.push_back(IndividualToJson(ind));
-  return {{"population", pop}};
+  // NOTE: the restart memory (evolution.restart_stall) only when there is one, so a GA run without
+  // restarts writes the checkpoint it always has.
+  if (state.search_state.is_null()) return {{"population", pop}};
+  return {{"population", pop}, {"ga", state.search_state}};
 }
 
 void GaLoad(const json& j, const Config& config, const std::string& source, RunState& state) {
   const std::string key = "state.algorithm_state";
-  if (!j.is_object() || !j.contains("population") || !j.at("population").is_array() || j.size() != 1) {
-    ThrowInputError(source, 0, key, "must be {\"population\": [...]} for the ga");
+  const bool restarts = config.evolution.restart_stall > 0;
+  if (!j.is_object() || !j.contains("population") || !j.at("population").is_array() ||
+      j.size() != (restarts ? 2u : 1u) || (restarts && !j.contains("ga"))) {
+    ThrowInputError(source, 0, key,
+                    restarts ? "must be {\"population\": [...], \"ga\": {...}} for the ga with restarts"
+                             : "must be {\"population\": [...]} for the ga");
   }
   const json& pop = j.at("population");
   const auto p = static_cast<std::size_t>(config.evolution.population);
@@ -47,6 +55,12 @@ void GaLoad(const json& j, const Config& config, const std::string& source, RunS
                       std::to_string(ind.id) + " is not this generation's id " + std::to_string(first + std::int64_t(i)));
     }
     state.population.push_back(std::move(ind));
+  }
+  if (restarts) {
+    // Read through the algorithm itself, as CMA-ES's state is, before the run is touched.
+    GaSearch check(config);
+    check.LoadState(j.at("ga"), source, key + ".ga");
+    state.search_state = j.at("ga");
   }
 }
 

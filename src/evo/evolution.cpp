@@ -1,5 +1,6 @@
 #include "evo/evolution.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -69,6 +70,19 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
     else if (e.max_evaluations > 0 && state.next_id >= e.max_evaluations) state.stop_reason = "max_evaluations";
     else if (search->Finished()) state.stop_reason = "converged";
     state.finished = !state.stop_reason.empty();
+    if (state.finished && e.certify_top > 0 && hooks.certify) {
+      // NOTE: before the last generation is written, so the final checkpoint and champion.json
+      // hold the certified champion, and a kill while certifying redoes the generation and the
+      // certification to the same bits.
+      for (const Individual* c : CertificationCandidates(state, e.certify_top)) {
+        if (!hooks.certify(*c)) continue;
+        if (c->id != state.champion->id) {
+          state.champion = *c;
+          state.champion_generation = g;
+        }
+        break;
+      }
+    }
     GenerationSummary summary{g, counts, std::chrono::duration<double>(Clock::now() - gen_start).count(),
                               search->Figures()};
     run.WriteGeneration(state.population, summary, state);
@@ -94,10 +108,29 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
   }
 }
 
+std::vector<const Individual*> CertificationCandidates(const RunState& state, int top) {
+  std::vector<const Individual*> ranked;
+  if (state.champion) ranked.push_back(&*state.champion);
+  std::vector<const Individual*> pop;
+  for (const Individual& ind : state.population) pop.push_back(&ind);
+  std::stable_sort(pop.begin(), pop.end(),
+                   [](const Individual* a, const Individual* b) { return a->result.fitness > b->result.fitness; });
+  ranked.insert(ranked.end(), pop.begin(), pop.end());
+  std::vector<const Individual*> out;
+  for (const Individual* c : ranked) {
+    if (static_cast<int>(out.size()) >= top) break;
+    if (c->result.gait.class_steps < kCertifiedMinClassSteps) continue;
+    bool seen = false;
+    for (const Individual* o : out) seen = seen || o->genome == c->genome;
+    if (!seen) out.push_back(c);
+  }
+  return out;
+}
+
 EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, const std::atomic<bool>& stop,
                      const std::function<void(const GenerationReport&)>& on_generation) {
   ThreadBackend threads(options.workers);
-  return Evolve(config, options, threads, stop, {{}, on_generation});
+  return Evolve(config, options, threads, stop, {{}, on_generation, {}});
 }
 
 }  // namespace pdw

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "core/config.hpp"
 #include "evo/evaluator.hpp"
@@ -41,7 +42,21 @@ struct EvolveHooks {
   std::function<void()> on_start;
   /// Called after each generation is on disk.
   std::function<void(const GenerationReport&)> on_generation;
+  /// evolution.certify_top: whether a body's gait is certified (a converged period-1 or period-2
+  /// orbit, multipliers inside the unit circle). Called from the run loop's thread, after the last
+  /// generation is evaluated and before it is written, for the candidates of CertificationCandidates
+  /// in order until one is certified. Must be a pure function of (genome, config), so a run killed
+  /// while it certifies resumes to the same champion. Unset: no certification.
+  std::function<bool(const Individual&)> certify;
 };
+
+/// evolution.certify_top's candidates: the run's champion (the fittest ever), then the last
+/// generation's bodies by fitness (highest first; a tie keeps population order), one per distinct
+/// genome, each with at least kCertifiedMinClassSteps class steps, at most `top` of them.
+std::vector<const Individual*> CertificationCandidates(const RunState& state, int top);
+
+/// A certified walker takes at least this many double steps of its class (docs/gaits.md).
+inline constexpr int kCertifiedMinClassSteps = 20;
 
 /// Runs (or resumes) an evolution, its evaluations on `backend` (threads or MPI ranks; the results
 /// do not depend on which). Setting `stop` abandons the generation in progress; the last

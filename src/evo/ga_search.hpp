@@ -1,12 +1,35 @@
 #pragma once
 // The paper's genetic algorithm behind the search seam: generation 0 drawn uniformly
 // (InitialPopulation), every later one made from the last by SUS, pairing, crossover and mutation
-// (NextGeneration, evo/population.hpp). Its whole state is the last evaluated generation, which
-// the run loop keeps and the checkpoint holds, so it remembers nothing itself.
+// (NextGeneration, evo/population.hpp). Without restarts its whole state is the last evaluated
+// generation, which the run loop keeps and the checkpoint holds, so it remembers nothing itself.
+//
+// With evolution.restart_stall = N > 0 (docs/search.md, "GA restarts") it also remembers its
+// current line (the generation it was last drawn afresh), that line's best fitness and when it last
+// rose by 1%: once N generations pass without such a rise, and no body of the line has lived to the
+// timer, the next generation is drawn afresh (FreshPopulation).
 
 #include "evo/search_algorithm.hpp"
 
 namespace pdw {
+
+/// The restart rule's memory, a pure function of the fitnesses told so far.
+struct GaRestartState {
+  int line_start = 0;         ///< the generation the current line was drawn afresh (0: the first)
+  int restarts = 0;           ///< lines drawn after the first
+  double best = 0.0;          ///< the line's best fitness so far
+  int best_generation = 0;    ///< the generation whose best last rose by 1% over the line's best
+  bool reached_timer = false; ///< a body of the line lived to simulation.max_time
+  bool restart_next = false;  ///< the next Ask draws a fresh line
+  bool operator==(const GaRestartState&) const = default;
+};
+
+/// The fraction by which a line's best fitness must rise to count as progress (1%).
+inline constexpr double kGaRestartMinGain = 0.01;
+
+/// Folds generation `generation`'s evaluated population into the rule's memory and decides whether
+/// the next generation restarts (`stall` generations without progress, no body alive at the timer).
+void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generation, int stall);
 
 class GaSearch final : public Search {
  public:
@@ -14,12 +37,18 @@ class GaSearch final : public Search {
   explicit GaSearch(const Config& config) : config_(config) {}
   std::string_view name() const override { return "ga"; }
   Population Ask(const Population& last, int generation, std::int64_t& next_id) override;
-  void Tell(const Population&, int) override {}
-  nlohmann::json SaveState() const override { return nullptr; }
+  void Tell(const Population& evaluated, int generation) override;
+  /// null without restarts (the GA's checkpoint then is exactly the paper GA's); the restart
+  /// memory otherwise.
+  nlohmann::json SaveState() const override;
   void LoadState(const nlohmann::json& state, const std::string& source, const std::string& key) override;
+
+  /// The restart rule's memory (for tests and the evolve log).
+  const GaRestartState& restart_state() const { return restart_; }
 
  private:
   const Config& config_;
+  GaRestartState restart_;
 };
 
 }  // namespace pdw

@@ -28,9 +28,15 @@ void ValidateForGa(const Config& config) {
 }
 
 Population InitialPopulation(const Config& config, std::int64_t& next_id) {
+  return FreshPopulation(config, 0, next_id);
+}
+
+Population FreshPopulation(const Config& config, int generation, std::int64_t& next_id) {
   Population pop(config.evolution.population);
   for (std::size_t i = 0; i < pop.size(); ++i) {
-    RandomStream rng(config.evolution.seed, 0, Purpose::kInitial, i);
+    // NOTE: keyed by the generation, so generation 0 is InitialPopulation's draw bit for bit and
+    // every restart draws bodies of its own (no new Purpose needed).
+    RandomStream rng(config.evolution.seed, static_cast<std::uint64_t>(generation), Purpose::kInitial, i);
     pop[i].id = next_id++;
     pop[i].origin = Origin::kInitial;
     pop[i].genome = RandomGenome(config, rng);

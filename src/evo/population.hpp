@@ -39,6 +39,10 @@ void ValidateForGa(const Config& config);
 /// Generation 0: P genomes drawn uniformly within the ranges, ids from `next_id`.
 Population InitialPopulation(const Config& config, std::int64_t& next_id);
 
+/// A GA restart at generation `generation` > 0 (evolution.restart_stall): P genomes drawn
+/// uniformly within the ranges from streams keyed by that generation, origin initial, no parents.
+Population FreshPopulation(const Config& config, int generation, std::int64_t& next_id);
+
 /// The paper's step from an evaluated population to the next (unevaluated offspring):
 /// SUS picks P/2 parents, a shuffle pairs them, each pair makes two offspring by per-gene crossover
 /// and mutation, and the next population is the P/2 survivors followed by the P/2 offspring.

@@ -1,0 +1,33 @@
+#include "refine/champion_certification.hpp"
+
+#include <cstdio>
+
+#include "evo/evolution.hpp"
+
+namespace pdw {
+
+WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config) {
+  WalkerAnalysisOptions options;
+  options.robustness = false;
+  return AnalyzeWalker(genome, config, options);
+}
+
+bool IsCertifiedChampion(const WalkerAnalysis& a) {
+  return IsCertified(a) && (a.fixed_point.period == 1 || a.fixed_point.period == 2) &&
+         a.evaluation.gait.class_steps >= kCertifiedMinClassSteps;
+}
+
+std::string CertificationSummary(const WalkerAnalysis& a) {
+  char line[256];
+  if (a.fixed_point.converged) {
+    std::snprintf(line, sizeof line, "%s, %d class steps, period %d, max |multiplier| %.4g%s",
+                  std::string(ToString(a.evaluation.gait.gait)).c_str(), a.evaluation.gait.class_steps,
+                  a.fixed_point.period, a.floquet.max_abs, IsCertifiedChampion(a) ? ", certified" : ", not certified");
+  } else {
+    std::snprintf(line, sizeof line, "%s, %d class steps, no orbit found, not certified",
+                  std::string(ToString(a.evaluation.gait.gait)).c_str(), a.evaluation.gait.class_steps);
+  }
+  return line;
+}
+
+}  // namespace pdw

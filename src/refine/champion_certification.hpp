@@ -1,0 +1,26 @@
+#pragma once
+// evolution.certify_top (docs/search.md, "The certified champion"): the gait analysis's certificate
+// of a body, as the run loop's certify hook (evo/evolution.hpp, EvolveHooks::certify) needs it. It
+// lives here, in pdw::refine, because pdw::walker_analysis is built on pdw::evo, which cannot call it.
+
+#include <string>
+
+#include "core/config.hpp"
+#include "core/genome.hpp"
+#include "walker_analysis/walker_analysis.hpp"
+
+namespace pdw {
+
+/// The analysis of `genome` in `config` that `pdw analyze --no-robustness` makes (the same options,
+/// no robustness): its life, the stride map's orbit and the orbit's multipliers. Deterministic.
+WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config);
+
+/// A certified gait in the terms: the analysis converged to a period-1 or period-2 orbit
+/// whose multipliers lie inside the unit circle (IsCertified), with at least
+/// kCertifiedMinClassSteps class steps in the life.
+bool IsCertifiedChampion(const WalkerAnalysis& a);
+
+/// One line for the evolve log: the body's class, class steps, period and max |multiplier|.
+std::string CertificationSummary(const WalkerAnalysis& a);
+
+}  // namespace pdw

@@ -1,0 +1,179 @@
+// GA restarts (evolution.restart_stall, evo/ga_search.hpp): the rule on made-up fitnesses, and a
+// run with restarts: the restarted generation is a fresh uniform draw, off by default changes
+// nothing, and a run with restarts gives the same files with 1 and 2 workers and resumed.
+
+#include "evo/ga_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/input_error.hpp"
+#include "evo/evolution.hpp"
+#include "sim/evaluate.hpp"
+#include "support/run_files.hpp"
+
+namespace fs = std::filesystem;
+
+namespace pdw {
+namespace {
+
+using testing_support::ExpectSameRun;
+
+Population WithBest(double fitness, DeathReason death = DeathReason::kHipTouched) {
+  Population pop(4);
+  for (Individual& ind : pop) ind.result.fitness = 0.5;
+  pop[2].result.fitness = fitness;
+  pop[2].result.death = death;
+  return pop;
+}
+
+TEST(GaRestartRule, RestartsAfterStallGenerationsWithoutAOnePercentRise) {
+  GaRestartState s;
+  UpdateGaRestart(s, WithBest(10.0), 0, 3);
+  UpdateGaRestart(s, WithBest(10.09), 1, 3);  // +0.9%: not progress
+  UpdateGaRestart(s, WithBest(10.0), 2, 3);
+  EXPECT_FALSE(s.restart_next);
+  EXPECT_EQ(s.best_generation, 0);
+  UpdateGaRestart(s, WithBest(10.1), 3, 3);  // still within 1% of the line's best (10.09)
+  EXPECT_TRUE(s.restart_next);
+  EXPECT_DOUBLE_EQ(s.best, 10.1);
+}
+
+TEST(GaRestartRule, ARiseOfOnePercentResetsTheCount) {
+  GaRestartState s;
+  UpdateGaRestart(s, WithBest(10.0), 0, 2);
+  UpdateGaRestart(s, WithBest(10.2), 1, 2);  // +2%
+  EXPECT_EQ(s.best_generation, 1);
+  UpdateGaRestart(s, WithBest(10.2), 2, 2);
+  EXPECT_FALSE(s.restart_next);
+  UpdateGaRestart(s, WithBest(5.0), 3, 2);  // a worse generation is no progress either
+  EXPECT_TRUE(s.restart_next);
+}
+
+TEST(GaRestartRule, NeverRestartsALineWithABodyAliveAtTheTimer) {
+  GaRestartState s;
+  UpdateGaRestart(s, WithBest(10.0), 0, 1);
+  UpdateGaRestart(s, WithBest(3.0, DeathReason::kTimeout), 1, 1);
+  EXPECT_FALSE(s.restart_next);
+  UpdateGaRestart(s, WithBest(3.0), 2, 1);  // the walker is gone from the population, not from the line
+  EXPECT_FALSE(s.restart_next);
+}
+
+TEST(GaRestartRule, ANewLineStartsItsOwnCount) {
+  GaRestartState s;
+  s.line_start = 5;
+  s.best = 1e9;  // the last line's best does not count against the new one
+  UpdateGaRestart(s, WithBest(2.0), 5, 1);
+  EXPECT_DOUBLE_EQ(s.best, 2.0);
+  EXPECT_EQ(s.best_generation, 5);
+  EXPECT_FALSE(s.restart_next);
+}
+
+constexpr const char* kRun =
+    "world: {slope_deg: 10}\n"
+    "simulation: {max_time: 2}\n"
+    "evolution: {population: 16, generations: 10, seed: 5, restart_stall: 2}\n";
+
+fs::path Dir(const std::string& name) {
+  return testing_support::FreshDir(testing_support::ScratchRoot("pdw_ga_restart_test"), name);
+}
+
+EvolveOutcome Run(const Config& c, const fs::path& dir, int workers, bool resume = false, int stop_after = -1) {
+  std::atomic<bool> stop{false};
+  return Evolve(c, {dir.string(), workers, resume}, stop, [&](const GenerationReport& r) {
+    if (r.generation == stop_after) stop = true;
+  });
+}
+
+/// Runs the config's GA by hand through the seam, returning each generation's population.
+std::vector<Population> Generations(const Config& c, std::vector<GaRestartState>& states) {
+  GaSearch ga(c);
+  std::vector<Population> gens;
+  std::int64_t next_id = 0;
+  Population last;
+  for (int g = 0; g < c.evolution.generations; ++g) {
+    Population pop = ga.Ask(last, g, next_id);
+    for (Individual& ind : pop) {
+      ind.result = Evaluate(ind.genome, c);
+      ind.evaluated = true;
+    }
+    ga.Tell(pop, g);
+    states.push_back(ga.restart_state());
+    gens.push_back(pop);
+    last = pop;
+  }
+  return gens;
+}
+
+TEST(GaRestart, TheGenerationAfterAStallIsAFreshUniformDraw) {
+  const Config c = ParseConfig(kRun, "restart.yaml");
+  std::vector<GaRestartState> states;
+  const std::vector<Population> gens = Generations(c, states);
+  int restarts = 0;
+  for (std::size_t g = 1; g < gens.size(); ++g) {
+    if (!states[g - 1].restart_next) {
+      EXPECT_EQ(gens[g][0].origin, Origin::kSurvivor) << g;
+      continue;
+    }
+    ++restarts;
+    EXPECT_EQ(states[g].line_start, static_cast<int>(g));
+    std::int64_t id = gens[g][0].id;
+    const Population fresh = FreshPopulation(c, static_cast<int>(g), id);
+    for (std::size_t i = 0; i < gens[g].size(); ++i) {
+      EXPECT_EQ(gens[g][i].origin, Origin::kInitial);
+      EXPECT_EQ(gens[g][i].parent1, -1);
+      EXPECT_EQ(gens[g][i].genome, fresh[i].genome);
+      EXPECT_NE(gens[g][i].genome, gens[0][i].genome) << "a restart draws new bodies, not generation 0's";
+    }
+  }
+  // This run's lines stall (2 s of life on 10 degrees: everything falls), so the rule must fire.
+  EXPECT_GE(restarts, 1);
+  EXPECT_EQ(states.back().restarts, restarts);
+}
+
+TEST(GaRestart, OffByDefaultIsThePaperGa) {
+  Config c = ParseConfig(kRun, "restart.yaml");
+  c.evolution.restart_stall = 0;
+  std::vector<GaRestartState> states;
+  const std::vector<Population> gens = Generations(c, states);
+  for (std::size_t g = 1; g < gens.size(); ++g) {
+    std::int64_t id = gens[g][0].id;
+    const Population expected = NextGeneration(gens[g - 1], c, static_cast<int>(g), id);
+    for (std::size_t i = 0; i < gens[g].size(); ++i) EXPECT_EQ(gens[g][i].genome, expected[i].genome);
+  }
+  EXPECT_TRUE(GaSearch(c).SaveState().is_null());
+}
+
+TEST(GaRestart, SameFilesWithOneAndTwoWorkersAndResumed) {
+  const Config c = ParseConfig(kRun, "restart.yaml");
+  const fs::path one = Dir("w1"), two = Dir("w2"), split = Dir("split");
+  EXPECT_EQ(Run(c, one, 1).stop_reason, "generations");
+  Run(c, two, 2);
+  ExpectSameRun(one, two);
+  // Stopped in the middle of the restarts and resumed: the restart memory is in the checkpoint.
+  EXPECT_TRUE(Run(c, split, 2, false, 4).interrupted);
+  EXPECT_EQ(Run(c, split, 1, true).stop_reason, "generations");
+  ExpectSameRun(one, split);
+}
+
+TEST(GaRestart, RefusesARestartStateNoRunCouldReach) {
+  const Config c = ParseConfig(kRun, "restart.yaml");
+  GaSearch ga(c);
+  nlohmann::json s = ga.SaveState();
+  ga.LoadState(s, "checkpoint.json", "state.algorithm_state.ga");
+  s["restarts"] = 3;  // more restarts than generations since the start
+  try {
+    ga.LoadState(s, "checkpoint.json", "state.algorithm_state.ga");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("state.algorithm_state.ga"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ga.LoadState(nullptr, "checkpoint.json", "k"), InputError);
+  Config off = c;
+  off.evolution.restart_stall = 0;
+  EXPECT_THROW(GaSearch(off).LoadState(s, "checkpoint.json", "k"), InputError);
+}
+
+}  // namespace
+}  // namespace pdw

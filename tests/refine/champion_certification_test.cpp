@@ -1,0 +1,122 @@
+// evolution.certify_top: the certificate (refine/champion_certification.hpp) on bodies whose gait
+// is known (the reference walker: period 1, max |multiplier| 0.8227, docs/analysis.md), the
+// candidates the run loop offers (evo/evolution.hpp, CertificationCandidates), and the run loop
+// making the fittest certified candidate the champion.
+
+#include "refine/champion_certification.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "evo/evolution.hpp"
+#include "sim/evaluate.hpp"
+#include "sim/sim_fixtures.hpp"
+#include "support/run_files.hpp"
+
+namespace fs = std::filesystem;
+
+namespace pdw {
+namespace {
+
+using testing_support::ReferenceConfig;
+using testing_support::ReferenceGenome;
+
+TEST(ChampionCertification, CertifiesTheReferenceWalker) {
+  const Config c = ReferenceConfig();
+  const WalkerAnalysis a = CertifyingAnalysis(ReferenceGenome(c), c);
+  EXPECT_TRUE(IsCertifiedChampion(a));
+  EXPECT_EQ(a.fixed_point.period, 1);
+  EXPECT_NEAR(a.floquet.max_abs, 0.8227, 1e-3);
+  EXPECT_FALSE(a.robustness.has_value()) << "certification skips the robustness estimates";
+  EXPECT_NE(CertificationSummary(a).find("walk, "), std::string::npos) << CertificationSummary(a);
+}
+
+TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {
+  Config c = ReferenceConfig();
+  Genome faller = ReferenceGenome(c);
+  faller[Gene::v_ini] = Info(Gene::v_ini).limit_hi;  // launched far too fast: it falls at once
+  EXPECT_FALSE(IsCertifiedChampion(CertifyingAnalysis(faller, c)));
+  // The same stable orbit, but a life of ~10 double steps: below the certificate's 20.
+  c.simulation.max_time = 8;
+  const WalkerAnalysis shortlived = CertifyingAnalysis(ReferenceGenome(c), c);
+  EXPECT_LT(shortlived.evaluation.gait.class_steps, kCertifiedMinClassSteps);
+  EXPECT_FALSE(IsCertifiedChampion(shortlived));
+}
+
+Individual Body(std::int64_t id, double fitness, int class_steps, double gene0) {
+  Individual ind;
+  ind.id = id;
+  ind.genome[static_cast<Gene>(0)] = gene0;
+  ind.result.fitness = fitness;
+  ind.result.gait.class_steps = class_steps;
+  return ind;
+}
+
+TEST(CertificationCandidates, TheChampionThenTheLastGenerationByFitnessDistinctAndLongEnough) {
+  RunState s;
+  s.champion = Body(3, 50, 30, 0.1);
+  s.population = {Body(10, 5, 25, 0.2), Body(11, 50, 30, 0.1) /* the champion's genome again */,
+                  Body(12, 40, 19, 0.3) /* too few class steps */, Body(13, 20, 21, 0.4), Body(14, 20, 40, 0.5)};
+  std::vector<std::int64_t> ids;
+  for (const Individual* c : CertificationCandidates(s, 10)) ids.push_back(c->id);
+  EXPECT_EQ(ids, (std::vector<std::int64_t>{3, 13, 14, 10}));  // a tie keeps population order
+  ids.clear();
+  for (const Individual* c : CertificationCandidates(s, 2)) ids.push_back(c->id);
+  EXPECT_EQ(ids, (std::vector<std::int64_t>{3, 13}));
+}
+
+/// The reference walker's body with its launch evolved: a population of walkers and fallers.
+Config LaunchSearch(int certify_top) {
+  Config c = ReferenceConfig();
+  c.simulation.max_time = 18;  // room for 20 double steps of 0.75 s
+  for (Gene g : {Gene::v_ini, Gene::theta_ini}) {
+    GeneBounds& b = c.genes[Index(g)];
+    b.evolve = true;
+  }
+  const Genome ref = ReferenceGenome(c);
+  for (std::size_t i = 0; i < kGeneCount; ++i) {
+    GeneBounds& b = c.genes[i];
+    if (!b.evolve) continue;
+    // Every gene near the reference walker's value, so most bodies walk.
+    const double v = ref[static_cast<Gene>(i)], w = 0.01 * std::max(std::abs(v), 0.1);
+    b.min = v - w;
+    b.max = v + w;
+  }
+  c.evolution.population = 8;
+  c.evolution.generations = 2;
+  c.evolution.certify_top = certify_top;
+  return c;
+}
+
+TEST(CertifiedChampion, TheRunLoopMakesTheFittestCertifiedCandidateTheChampion) {
+  const fs::path root = testing_support::ScratchRoot("pdw_certify_test");
+  std::atomic<bool> stop{false};
+  ThreadBackend threads(2);
+  // Without certification: the fittest ever.
+  const EvolveOutcome plain = Evolve(LaunchSearch(0), {(root / "plain").string(), 2, false}, threads, stop,
+                                     {{}, {}, [](const Individual&) -> bool { ADD_FAILURE() << "called"; return true; }});
+  ASSERT_TRUE(plain.state.champion);
+  // A stand-in certificate that refuses the first candidate: the second becomes the champion.
+  std::vector<std::int64_t> asked;
+  const Config c = LaunchSearch(4);
+  const EvolveOutcome r = Evolve(c, {(root / "certified").string(), 2, false}, threads, stop,
+                                 {{}, {}, [&](const Individual& ind) {
+                                    asked.push_back(ind.id);
+                                    return asked.size() == 2;
+                                  }});
+  const std::vector<const Individual*> expected = CertificationCandidates(plain.state, 4);
+  ASSERT_GE(expected.size(), 2u) << "the launch search must hold two distinct walkers of 20 steps";
+  ASSERT_EQ(asked.size(), 2u);
+  EXPECT_EQ(asked[0], plain.state.champion->id);
+  EXPECT_EQ(asked[1], expected[1]->id);
+  EXPECT_EQ(r.state.champion->id, expected[1]->id);
+  EXPECT_LT(r.state.champion->result.fitness, plain.state.champion->result.fitness);
+  // What the run wrote is that champion.
+  const std::string champion = testing_support::ReadFile(root / "certified" / "champion.json");
+  EXPECT_NE(champion.find("\"id\": " + std::to_string(expected[1]->id)), std::string::npos) << champion;
+  fs::remove_all(root);
+}
+
+}  // namespace
+}  // namespace pdw
