@@ -20,9 +20,12 @@ namespace {
 
 using testing_support::ExpectSameRun;
 
-Population WithBest(double fitness, DeathReason death = DeathReason::kHipTouched) {
+Population WithBest(double fitness, DeathReason death = DeathReason::kTorsoContact) {
   Population pop(4);
-  for (Individual& ind : pop) ind.result.fitness = 0.5;
+  for (Individual& ind : pop) {
+    ind.result.fitness = 0.5;
+    ind.result.death = DeathReason::kTorsoContact;
+  }
   pop[2].result.fitness = fitness;
   pop[2].result.death = death;
   return pop;
@@ -79,7 +82,7 @@ fs::path Dir(const std::string& name) {
   return testing_support::FreshDir(testing_support::ScratchRoot("pdw_ga_restart_test"), name);
 }
 
-EvolveOutcome Run(const Config& c, const fs::path& dir, int workers, bool resume = false, int stop_after = -1) {
+EvolveOutcome RunEvolution(const Config& c, const fs::path& dir, int workers, bool resume = false, int stop_after = -1) {
   std::atomic<bool> stop{false};
   return Evolve(c, {dir.string(), workers, resume}, stop, [&](const GenerationReport& r) {
     if (r.generation == stop_after) stop = true;
@@ -148,12 +151,12 @@ TEST(GaRestart, OffByDefaultIsThePaperGa) {
 TEST(GaRestart, SameFilesWithOneAndTwoWorkersAndResumed) {
   const Config c = ParseConfig(kRun, "restart.yaml");
   const fs::path one = Dir("w1"), two = Dir("w2"), split = Dir("split");
-  EXPECT_EQ(Run(c, one, 1).stop_reason, "generations");
-  Run(c, two, 2);
+  EXPECT_EQ(RunEvolution(c, one, 1).stop_reason, "generations");
+  RunEvolution(c, two, 2);
   ExpectSameRun(one, two);
   // Stopped in the middle of the restarts and resumed: the restart memory is in the checkpoint.
-  EXPECT_TRUE(Run(c, split, 2, false, 4).interrupted);
-  EXPECT_EQ(Run(c, split, 1, true).stop_reason, "generations");
+  EXPECT_TRUE(RunEvolution(c, split, 2, false, 4).interrupted);
+  EXPECT_EQ(RunEvolution(c, split, 1, true).stop_reason, "generations");
   ExpectSameRun(one, split);
 }
 

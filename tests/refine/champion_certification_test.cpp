@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "evo/evolution.hpp"
@@ -80,8 +82,8 @@ Config LaunchSearch(int certify_top) {
     if (!b.evolve) continue;
     // Every gene near the reference walker's value, so most bodies walk.
     const double v = ref[static_cast<Gene>(i)], w = 0.01 * std::max(std::abs(v), 0.1);
-    b.min = v - w;
-    b.max = v + w;
+    b.min = std::max(v - w, Info(static_cast<Gene>(i)).limit_lo);
+    b.max = std::min(v + w, Info(static_cast<Gene>(i)).limit_hi);
   }
   c.evolution.population = 8;
   c.evolution.generations = 2;
