@@ -1,13 +1,15 @@
 # The README's main job (scripts/demo): a small evolution, then the champion's video and the report.
 # The reference walker's world (configs/reference.yaml): a 5 degree incline, feet, short arms, the
 # leg, hip and foot ranges that walkers need, and the launch state (v_ini, omega_ini) evolved with the
-# body. The paper's GA on eq. 1, P = 128 for 120 generations (15,360 bodies): about 80 s of CPU, so
-# under a minute of wall time on 2 idle cores. Measured on 5 seeds (docs/search.md, "The quick job"):
-# 2 of 5 evolve a body that walks to the timer, 1 of them (seed 4, the demo's) a certified walker
-# (period 1, max |multiplier| 0.90); the other 3 stall at 2 to 4 steps. The staged fitness
-# (fitness.function: staged) certifies the same one seed in five (seed 4, 0.904), and MAP-Elites and
-# evolution.refine_launch were tried on the three that stall (docs/search.md, "Measured on the quick
-# job (this session)"), so this job stays on eq. 1.
+# body. The paper's GA on eq. 1, P = 128 for 120 generations (15,360 bodies), with GA restarts
+# (restart_stall 15: a line whose best has not risen 1% in 15 generations, none of its bodies alive
+# at the timer, is drawn afresh) and the certified champion (certify_top 8: at the end the fittest of
+# the 8 best distinct bodies with >= 20 class steps that the gait analysis certifies is the
+# champion). Measured on 5 seeds (docs/search.md, "Measured on the quick job: P = 256, restarts and
+# the certified champion"): 2 of 5 champions are certified walkers (seed 3: period 1, max
+# |multiplier| 0.841; seed 4, the demo's: 0.898), against 1 of 5 without the two options; seeds 1
+# and 5 walk to the timer uncertified, seed 2 stalls at 3 steps. 75 to 223 s of CPU (the most with
+# a walking population and 8 certifications), so about 40 s to 2 minutes of wall time on 2 idle cores.
 world:
   slope_deg: 5
   feet: true
@@ -23,6 +25,8 @@ evolution:
   generations: 120
   seed: 1
   mutation_scale: mixed
+  restart_stall: 15
+  certify_top: 8
 genes:
   r_foot: {min: 0.05, max: 0.1}
   l_l1: {min: 0.25, max: 0.5}
