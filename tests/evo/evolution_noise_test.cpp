@@ -4,15 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include "evo/evolution.hpp"
 #include "support/process.hpp"
@@ -95,14 +91,7 @@ TEST(EvolutionNoise, KilledAtAnyMomentResumesToTheSameRun) {
   std::ofstream(cfg) << kNoisyRun;
   // NOTE: whenever the kill lands (or after the run ended, on a fast machine), the resumed run must
   // be the whole one: the assertion does not depend on the moment.
-  for (int delay_ms : {40, 120, 200, 280}) {
-    std::vector<std::string> args{PDW_BINARY, "evolve", "--config", cfg.string(), "--out", killed.string(), "--workers", "2"};
-    if (fs::exists(killed / "checkpoint.json")) args.push_back("--resume");
-    const pid_t pid = testing_support::Spawn(args);
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-    kill(pid, SIGKILL);
-    testing_support::WaitStatus(pid);
-  }
+  testing_support::EvolveKilledAt(PDW_BINARY, cfg, killed, {40, 120, 200, 280});
   std::atomic<bool> stop{false};
   Evolve(Noisy(), {killed.string(), 1, /*resume*/ true}, stop);
   ExpectSameRun(Whole(), killed);

@@ -2,15 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include "core/input_error.hpp"
 #include "support/process.hpp"
@@ -108,14 +104,7 @@ TEST(Evolution, KilledAtAnyMomentResumesToTheSameRun) {
   const fs::path cfg = killed.parent_path() / "small.yaml";
   std::ofstream(cfg) << kSmallRun;
   // Kill -9 at several moments of the run, resuming each time.
-  for (int delay_ms : {30, 90, 150, 210}) {
-    std::vector<std::string> args{PDW_BINARY, "evolve", "--config", cfg.string(), "--out", killed.string(), "--workers", "2"};
-    if (fs::exists(killed / "checkpoint.json")) args.push_back("--resume");
-    const pid_t pid = testing_support::Spawn(args);
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-    kill(pid, SIGKILL);
-    testing_support::WaitStatus(pid);
-  }
+  testing_support::EvolveKilledAt(PDW_BINARY, cfg, killed, {30, 90, 150, 210});
   std::atomic<bool> stop{false};
   Evolve(Small(), {killed.string(), 1, /*resume*/ true}, stop);
   ExpectSameRun(whole, killed);

@@ -70,6 +70,18 @@ int SignalWhenWritten(pid_t pid, const fs::path& file, int signal_number) {
   return WaitStatus(pid);
 }
 
+void EvolveKilledAt(const std::string& pdw, const fs::path& config, const fs::path& out,
+                    const std::vector<int>& delays_ms) {
+  for (const int delay_ms : delays_ms) {
+    std::vector<std::string> args{pdw, "evolve", "--config", config.string(), "--out", out.string(), "--workers", "2"};
+    if (fs::exists(out / "checkpoint.json")) args.push_back("--resume");
+    const pid_t pid = Spawn(args);
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    kill(pid, SIGKILL);
+    WaitStatus(pid);
+  }
+}
+
 void AllowMpirunAsRoot() {
   setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);

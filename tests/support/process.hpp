@@ -43,6 +43,13 @@ template <typename TemporaryOf>
 int SignalOnceWritten(const std::vector<std::string>& argv, TemporaryOf temporary_of, int signal_number,
                       pid_t* started = nullptr);
 
+/// Runs `pdw evolve --config CONFIG --out OUT --workers 2` (`pdw` the binary's path) once for each
+/// delay, adding --resume once OUT holds a checkpoint, and kills it with SIGKILL after that many
+/// milliseconds: a run killed at several moments, left for the caller to resume and compare.
+/// NOTE: a run that ends before its kill is fine: the caller's comparison holds for any moment.
+void EvolveKilledAt(const std::string& pdw, const std::filesystem::path& config, const std::filesystem::path& out,
+                    const std::vector<int>& delays_ms);
+
 /// Lets mpirun (Open MPI) start as root, as CI does: sets OMPI_ALLOW_RUN_AS_ROOT and
 /// OMPI_ALLOW_RUN_AS_ROOT_CONFIRM in this process, so every mpirun it starts inherits both.
 void AllowMpirunAsRoot();
