@@ -439,16 +439,25 @@ void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, c
     glViewport(0, 0, width, height);
     glDisable(GL_SCISSOR_TEST);
   }
+  // NOTE: without bodies nothing is hidden but the sky behind the incline, so the sky is drawn
+  // first and the incline over it with no depth buffer: the same pixels (the incline's coverage
+  // does not depend on the depth test) for no depth clear, read or write, a quarter of the plain
+  // pass's time on llvmpipe (docs/benchmarks.md, "session 6").
+  const bool depthless = bodies.empty() && style_.depthless_background;
   glClearStencil(0);
   // NOTE: no colour clear: the incline and the sky cover every pixel, and a multisampled clear
   // is a large memset on llvmpipe.
-  glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  if (!depthless) glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixd(Eigen::Matrix4d(to_window * camera.Projection(double(width) / height)).data());
   glMatrixMode(GL_MODELVIEW);
   glLoadMatrixd(camera.View().data());
-  glEnable(GL_DEPTH_TEST);
+  if (depthless) {
+    glDisable(GL_DEPTH_TEST);
+  } else {
+    glEnable(GL_DEPTH_TEST);
+  }
   glDepthFunc(GL_LEQUAL);
   glEnable(GL_NORMALIZE);
   glShadeModel(GL_SMOOTH);
@@ -491,27 +500,29 @@ void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, c
   // The incline, moved in whole checker periods to stay under the camera's target.
   const Eigen::Vector3d target = to_display.transpose() * camera.target;
   const double period = 2 * style_.tile;
-  glEnable(GL_LIGHTING);
-  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, none);
-  glPushMatrix();
-  glTranslated(std::round(target.x() / period) * period, std::round(target.y() / period) * period, 0);
-  if (checker_program_) {
-    glUseProgram(checker_program_);
-    glCallList(lists_ + kIncline);
-    glUseProgram(0);
-  } else {
-    glBindTexture(GL_TEXTURE_2D, checker_);
-    glEnable(GL_TEXTURE_2D);
-    glCallList(lists_ + kIncline);
-    glDisable(GL_TEXTURE_2D);
-    glBindTexture(GL_TEXTURE_2D, 0);
-  }
-  glPopMatrix();
-  {
+  const Eigen::Vector3d shift(std::round(target.x() / period) * period, std::round(target.y() / period) * period, 0);
+  auto draw_incline = [&] {
+    glEnable(GL_LIGHTING);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, none);
+    glPushMatrix();
+    glTranslated(shift.x(), shift.y(), 0);
+    if (checker_program_) {
+      glUseProgram(checker_program_);
+      glCallList(lists_ + kIncline);
+      glUseProgram(0);
+    } else {
+      glBindTexture(GL_TEXTURE_2D, checker_);
+      glEnable(GL_TEXTURE_2D);
+      glCallList(lists_ + kIncline);
+      glDisable(GL_TEXTURE_2D);
+      glBindTexture(GL_TEXTURE_2D, 0);
+    }
+    glPopMatrix();
+  };
+  auto draw_sky = [&] {
     // NOTE: only in the rows where the incline may leave a pixel uncovered: elsewhere the sky's
-    // depth test fails on every pixel, but llvmpipe still rasterises them (about 0.6 ms a 720p
-    // frame). A scissor leaves the pixels it keeps as they were.
-    const Eigen::Vector3d shift(std::round(target.x() / period) * period, std::round(target.y() / period) * period, 0);
+    // depth test fails on every pixel (or, without depth, the incline covers it), but llvmpipe still
+    // rasterises them (about 0.6 ms a 720p frame). A scissor leaves the pixels it keeps as they were.
     const double hx = kPatchX * style_.tile, hy = kPatchY * style_.tile;
     const std::array<Eigen::Vector3d, 4> corners{shift + Eigen::Vector3d(-hx, -hy, 0), shift + Eigen::Vector3d(hx, -hy, 0),
                                                  shift + Eigen::Vector3d(hx, hy, 0), shift + Eigen::Vector3d(-hx, hy, 0)};
@@ -529,7 +540,15 @@ void SceneRenderer::Draw(double slope_deg, const std::vector<GeomInfo>& geoms, c
     }
     glScissor(gl_scissor.x, gl_scissor.y, gl_scissor.width, gl_scissor.height);
     if (!window && !scissor) glDisable(GL_SCISSOR_TEST);
+  };
+  if (depthless) {
+    draw_sky();
+    draw_incline();
+    glDisable(GL_FOG);
+    return;
   }
+  draw_incline();
+  draw_sky();
 
   // NOTE: the bodies' meshes are closed and wound counter-clockwise seen from outside, so their
   // back faces are always hidden: culling them halves the triangles of the multisampled pass (its

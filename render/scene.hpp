@@ -39,6 +39,10 @@ struct SceneStyle {
   /// Draw the sky only in the rows where the incline may leave a pixel uncovered (the same picture
   /// for fewer rasterised pixels). Off only to test that claim (tests/render/scene_test.cpp).
   bool sky_where_uncovered = true;
+  /// Draw a picture without bodies (the plain pass around the bodies' rectangle) with no depth
+  /// buffer: the sky, then the incline over it (the same picture for less per-pixel work). Off only
+  /// to test that claim (tests/render/scene_test.cpp).
+  bool depthless_background = true;
 };
 
 /// One body to draw: its poses (one per Part) and how much it fades to white (0 = full colour).

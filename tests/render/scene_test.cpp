@@ -1,5 +1,5 @@
-// The scene (render/scene.hpp): culling the bodies' back faces leaves the picture as it was, and
-// the checker shader draws the incline as the mipmapped checker texture did.
+// The scene (render/scene.hpp): culling the bodies' back faces, the sky only where uncovered and the
+// depthless background leave the picture as it was, and the checker shader draws the incline as the mipmapped checker texture did.
 
 #include <gtest/gtest.h>
 
@@ -79,6 +79,39 @@ TEST(SceneRenderer, SkyOnlyWhereUncoveredKeepsThePicture) {
         EXPECT_EQ(DifferingPixels(a, b), 0) << ToString(mode) << " at t = " << t << ", " << panels << " panels";
       }
     }
+  }
+}
+
+// NOTE: the picture around the bodies' rectangle is drawn without a depth buffer, the sky first and
+// the incline over it; with the depth test, the incline first and the sky where the depth stayed
+// clear. Either order of the depthless draw that is wrong shows: the incline before the sky leaves
+// the sky over the whole band of uncovered rows (thousands of pixels a frame here).
+TEST(SceneRenderer, DepthlessBackgroundKeepsThePicture) {
+  const Trajectory walk = ReferenceWalk(2.0, 60.0);
+  Overlay none;
+  none.enabled = false;
+  for (CheckerKind checker : {CheckerKind::kShader, CheckerKind::kTexture}) {
+    RenderSettings depthless;
+    depthless.width = 640;
+    depthless.height = 360;
+    depthless.style.checker = checker;
+    RenderSettings depth = depthless;
+    depth.style.depthless_background = false;
+    Renderer with(depthless), without(depth);
+    for (CameraMode mode : {CameraMode::kTracking, CameraMode::kSide, CameraMode::kFront, CameraMode::kThreeQuarter}) {
+      for (int panels : {1, 2}) {
+        const PanelGrid g = LayoutPanels(panels, depthless.width, depthless.height);
+        const CameraRig rig(walk, mode, double(g.width) / g.height);
+        for (double t : {0.4, 1.7}) {
+          std::vector<PanelView> views(std::size_t(panels), PanelView{&walk, &rig, none});
+          const Image a = with.Frame(views, t);
+          const Image b = without.Frame(views, t);
+          EXPECT_EQ(DifferingPixels(a, b), 0) << ToString(mode) << " at t = " << t << ", " << panels << " panels";
+        }
+      }
+    }
+    // A chronophotograph: several bodies in one multisampled rectangle, the incline around it.
+    EXPECT_EQ(DifferingPixels(with.Filmstrip(walk, 5, none), without.Filmstrip(walk, 5, none)), 0);
   }
 }
 
