@@ -1,8 +1,8 @@
 #pragma once
 // Where a body is and how much room it takes: the corners of every geom's bounding box at a pose, in
-// the slope frame. Cameras frame these corners, the multisampled rectangle covers them, and the tests
-// check their projections, so "the whole body" means the same thing everywhere (feet and arms
-// included).
+// the slope frame. Cameras frame these corners and the tests check their projections, so "the whole
+// body" means the same thing everywhere (feet and arms included). The multisampled rectangle is
+// tighter: it bounds the meshes drawn (SceneRenderer::BodiesBounds).
 
 #include <vector>
 

@@ -13,7 +13,6 @@
 #include <utility>
 #include <vector>
 
-#include "render/body_extent.hpp"
 
 namespace pdw::render {
 
@@ -29,22 +28,42 @@ constexpr int kPatchX = 80, kPatchY = 40;
 // Light: fixed in the display frame, from above, slightly uphill and from the viewer's side.
 const Eigen::Vector3d kLightFrom = Eigen::Vector3d(-0.35, -0.55, 1.0).normalized();
 
+constexpr int kSphereStacks = 10, kSphereSlices = 18;
+
+// A vertex of the unit sphere's mesh: latitude `stack` of kSphereStacks from the south pole, longitude
+// `slice` of kSphereSlices.
+Eigen::Vector3d SphereVertex(int stack, int slice) {
+  const double a = kPi * stack / kSphereStacks - kPi / 2, b = 2 * kPi * slice / kSphereSlices;
+  return {std::cos(a) * std::cos(b), std::cos(a) * std::sin(b), std::sin(a)};
+}
+
 // Radius 1; the upper half (z >= 0) only when `half`, for capsule caps (half the triangles).
 void UnitSphere(bool half) {
-  constexpr int stacks = 10, slices = 18;
-  for (int i = half ? stacks / 2 : 0; i < stacks; ++i) {
-    const double a0 = kPi * i / stacks - kPi / 2, a1 = kPi * (i + 1) / stacks - kPi / 2;
+  for (int i = half ? kSphereStacks / 2 : 0; i < kSphereStacks; ++i) {
     glBegin(GL_QUAD_STRIP);
-    for (int j = 0; j <= slices; ++j) {
-      const double b = 2 * kPi * j / slices;
-      for (double a : {a1, a0}) {
-        const double x = std::cos(a) * std::cos(b), y = std::cos(a) * std::sin(b), z = std::sin(a);
-        glNormal3d(x, y, z);
-        glVertex3d(x, y, z);
+    for (int j = 0; j <= kSphereSlices; ++j) {
+      for (int k : {i + 1, i}) {
+        const Eigen::Vector3d v = SphereVertex(k, j);
+        glNormal3d(v.x(), v.y(), v.z());
+        glVertex3d(v.x(), v.y(), v.z());
       }
     }
     glEnd();
   }
+}
+
+// The unit sphere's vertices, and those of its upper half (from the equator up): the corners of
+// every triangle drawn, so their projections bound the pixels a sphere or a capsule cap covers.
+const std::vector<Eigen::Vector3d>& SphereVertices(bool half) {
+  static const auto vertices = [](int first) {
+    std::vector<Eigen::Vector3d> v;
+    for (int i = first; i <= kSphereStacks; ++i) {
+      for (int j = 0; j < kSphereSlices; ++j) v.push_back(SphereVertex(i, j));
+    }
+    return v;
+  };
+  static const std::vector<Eigen::Vector3d> whole = vertices(0), upper = vertices(kSphereStacks / 2);
+  return half ? upper : whole;
 }
 
 // Radius 1, axis z, from z = -0.5 to 0.5 (a capsule's axis is its local z).
@@ -398,17 +417,51 @@ PixelRect SceneRenderer::BodiesBounds(double slope_deg, const std::vector<GeomIn
   const Eigen::Matrix4d view_proj = camera.Projection(double(width) / height) * camera.View() * slope;
   const Eigen::Matrix4d flatten = ShadowMatrix(to_display);
   double x0 = width, y0 = height, x1 = 0, y1 = 0;
+  bool behind = false;
+  // NOTE: the meshes' own vertices, not the geoms' bounding boxes: the triangles lie within their
+  // corners, so the rectangle is as tight as the picture allows (a sphere's box corners reach 1.7
+  // radii out, and the flattened corners of a box stretch its shadow further): fewer multisampled
+  // pixels for the same picture (docs/benchmarks.md, "session 6").
+  auto add = [&](const Eigen::Matrix4d& model, const Eigen::Vector3d& v) {
+    const Eigen::Vector4d point = model * v.homogeneous();
+    for (const Eigen::Vector4d& p : {point, Eigen::Vector4d(flatten * point)}) {
+      const Eigen::Vector4d clip = view_proj * p;
+      if (clip.w() < camera.near_plane) behind = true;
+      x0 = std::min(x0, (clip.x() / clip.w() + 1) / 2 * width);
+      x1 = std::max(x1, (clip.x() / clip.w() + 1) / 2 * width);
+      y0 = std::min(y0, (1 - clip.y() / clip.w()) / 2 * height);
+      y1 = std::max(y1, (1 - clip.y() / clip.w()) / 2 * height);
+    }
+  };
   for (const BodyInstance& body : bodies) {
-    for (const Eigen::Vector3d& c : GeomCorners(geoms, body.poses)) {
-      const Eigen::Vector4d corner = c.homogeneous();
-      for (const Eigen::Vector4d& p : {corner, Eigen::Vector4d(flatten * corner)}) {
-        const Eigen::Vector4d clip = view_proj * p;
-        if (clip.w() < camera.near_plane) return whole;  // reaches behind the camera
-        x0 = std::min(x0, (clip.x() / clip.w() + 1) / 2 * width);
-        x1 = std::max(x1, (clip.x() / clip.w() + 1) / 2 * width);
-        y0 = std::min(y0, (1 - clip.y() / clip.w()) / 2 * height);
-        y1 = std::max(y1, (1 - clip.y() / clip.w()) / 2 * height);
+    for (const GeomInfo& g : geoms) {
+      const auto part = static_cast<std::size_t>(g.part);
+      if (part >= body.poses.size()) continue;
+      const Pose& pose = body.poses[part];
+      // As DrawBodies places the unit meshes.
+      const Eigen::Matrix4d model = Transform(pose.position, pose.rotation) * Transform(g.offset, g.rotation);
+      switch (g.shape) {
+        case GeomInfo::Shape::kBox:
+          for (int c = 0; c < 8; ++c) {
+            add(model, Eigen::Vector3d((c & 1 ? 0.5 : -0.5) * g.size.x(), (c & 2 ? 0.5 : -0.5) * g.size.y(),
+                                       (c & 4 ? 0.5 : -0.5) * g.size.z()));
+          }
+          break;
+        case GeomInfo::Shape::kSphere:
+          for (const Eigen::Vector3d& v : SphereVertices(false)) add(model, v * g.size.x());
+          break;
+        case GeomInfo::Shape::kCapsule: {
+          // Two caps; the cylinder's vertices are their equators.
+          const double r = g.size.x(), len = g.size.y();
+          for (double end : {-0.5, 0.5}) {
+            for (const Eigen::Vector3d& v : SphereVertices(true)) {
+              add(model, Eigen::Vector3d(r * v.x(), r * v.y(), end * len + (end > 0 ? r : -r) * v.z()));
+            }
+          }
+          break;
+        }
       }
+      if (behind) return whole;  // reaches behind the camera
     }
   }
   constexpr int kPad = 3;

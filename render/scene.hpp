@@ -75,8 +75,9 @@ class SceneRenderer {
             const Camera& camera, int width, int height, const PixelRect* window = nullptr,
             const PixelRect* scissor = nullptr) const;
 
-  /// The pixels that the bodies and their shadows may cover in a `width` x `height` picture, padded
-  /// by a few pixels and clipped to it; the whole picture if a body reaches behind the camera.
+  /// The pixels that the bodies and their shadows may cover in a `width` x `height` picture (the
+  /// projections of their meshes' vertices), padded by 3 pixels and clipped to it; the whole picture
+  /// if a body reaches behind the camera.
   PixelRect BodiesBounds(double slope_deg, const std::vector<GeomInfo>& geoms, const std::vector<BodyInstance>& bodies,
                          const Camera& camera, int width, int height) const;
 

@@ -8,6 +8,8 @@
 #include <iostream>
 #include <string>
 
+#include "render/framebuffer.hpp"
+#include "render/gl_context.hpp"
 #include "render/playback.hpp"
 #include "render/reference_scene.hpp"
 #include "render/renderer.hpp"
@@ -129,6 +131,60 @@ Difference ChannelDifference(const Image& a, const Image& b, int levels) {
     d.over += m > levels;
   }
   return d;
+}
+
+// NOTE: only the bodies' rectangle (BodiesBounds: the meshes' vertices and their shadows', padded by
+// 3 px) is multisampled; a rectangle that cut into a body, a shadow or an antialiased edge would
+// paste the plain incline there, tens of levels off. Compared with the whole frame multisampled, on
+// the pixels the bodies and shadows change there (the horizon differs anyway: it is aliased in the
+// plain picture). Seen at 720p over the 12 frames: 4 pixels more than 8 levels apart in all, each
+// alone at a seam between two meshes, where a sample moves with the window's rounding (the
+// rectangle of the geoms' box corners, before session 6, gave as many). Bounds without the shadows
+// put 247 to 30,795 pixels a frame more than 8 levels apart; without the capsules' caps, 17 in all.
+TEST(SceneRenderer, MultisampledRectangleHoldsEveryEdgeOfTheBodies) {
+  constexpr int kWidth = 1280, kHeight = 720;
+  RenderSettings settings;
+  settings.width = kWidth;
+  settings.height = kHeight;
+  const Trajectory walk = ReferenceWalk(2.0, 60.0);
+  Renderer renderer(settings);
+  Overlay none;
+  none.enabled = false;
+  auto context = CreateOsMesaContext();
+  SceneRenderer scene(settings.style);
+  Framebuffer whole(kWidth, kHeight, settings.samples);
+  auto multisampled = [&](const std::vector<BodyInstance>& bodies, const Camera& camera) {
+    context->MakeCurrent();
+    whole.Bind();
+    scene.Draw(walk.slope_deg, walk.geoms, bodies, camera, kWidth, kHeight);
+    whole.Resolve(kWidth, kHeight);
+    Image out(kWidth, kHeight);
+    whole.ReadResolvedInto(out, kWidth, kHeight, 0, 0);
+    return out;
+  };
+  long seams = 0;  // pixels more than 8 levels apart, all frames
+  for (CameraMode mode : {CameraMode::kTracking, CameraMode::kSide, CameraMode::kFront, CameraMode::kThreeQuarter}) {
+    const CameraRig rig(walk, mode, double(kWidth) / kHeight);
+    for (double t : {0.4, 1.1, 1.7}) {
+      const Image pasted = renderer.Frame(walk, rig, t, none);
+      const Image full = multisampled({BodyInstance{PosesAt(walk, t), 0}}, rig.At(t));
+      const Image empty = multisampled({}, rig.At(t));
+      long touched = 0, over = 0;
+      int largest = 0;
+      for (std::size_t i = 0; i < full.rgb.size(); i += 3) {
+        if (std::equal(&full.rgb[i], &full.rgb[i] + 3, &empty.rgb[i])) continue;
+        ++touched;
+        int m = 0;
+        for (std::size_t k = 0; k < 3; ++k) m = std::max(m, std::abs(int(pasted.rgb[i + k]) - int(full.rgb[i + k])));
+        largest = std::max(largest, m);
+        over += m > 8;
+      }
+      std::cout << ToString(mode) << " t = " << t << ": " << touched << " pixels of bodies and shadows, largest channel difference " << largest << ", " << over << " more than 8 levels apart\n";
+      EXPECT_GT(touched, 2000) << ToString(mode) << " at t = " << t;
+      seams += over;
+    }
+  }
+  EXPECT_LE(seams, 10);
 }
 
 // NOTE: the shader averages the checker over a box as wide as the pixel's footprint; the texture
