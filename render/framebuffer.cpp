@@ -99,6 +99,9 @@ void Framebuffer::Resolve(int w, int h) {
   if (samples_ <= 1) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  // NOTE: the scissor test clips a blit too: whatever scissor the last draw left would keep part of
+  // the rectangle from being resolved.
+  glDisable(GL_SCISSOR_TEST);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo_);
 }
