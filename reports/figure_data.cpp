@@ -78,12 +78,29 @@ FitnessDensity ComputeFitnessDensity(const RunData& run, const std::vector<Gener
   return d;
 }
 
+GenerationSize BodiesPerGeneration(const RunData& run) {
+  std::map<int, int> counts;
+  for (const IndividualRow& r : run.individuals) ++counts[r.generation];
+  GenerationSize size;
+  for (const auto& [generation, n] : counts) {
+    size.fewest = size.most == 0 ? n : std::min(size.fewest, n);
+    size.most = std::max(size.most, n);
+  }
+  return size;
+}
+
+std::string ToText(const GenerationSize& size) {
+  if (size.fewest == size.most) return std::to_string(size.most);
+  return std::to_string(size.fewest) + " to " + std::to_string(size.most);
+}
+
 RunSummary Summarize(const RunData& run, const std::vector<GenerationStats>& stats) {
   RunSummary s;
   s.name = run.name;
   s.slope_deg = run.SlopeDeg();
   s.feet = run.config.world.feet;
   s.population = run.config.evolution.population;
+  s.per_generation = BodiesPerGeneration(run);
   s.generations = static_cast<int>(stats.size());
   s.best_fitness = stats.empty() ? 0.0 : stats.front().fitness_max;
   for (const GenerationStats& g : stats) {

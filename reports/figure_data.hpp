@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "reports/run_data.hpp"
@@ -53,11 +54,22 @@ struct ClassBest {
 std::vector<ClassBest> BestOfEachClass(const std::vector<ArchiveCell>& archive);
 
 /// One line of the comparison between runs.
+/// The fewest and the most bodies in one generation of individuals.csv: P for the GA and MAP-Elites;
+/// a CMA-ES generation holds lambda, which its IPOP and BIPOP restarts change.
+struct GenerationSize {
+  int fewest = 0;
+  int most = 0;
+};
+GenerationSize BodiesPerGeneration(const RunData& run);
+/// "256", or "10 to 160" when the generations differ in size.
+std::string ToText(const GenerationSize& size);
+
 struct RunSummary {
   std::string name;
   double slope_deg = 0;               ///< RunData::SlopeDeg (unit: degree)
   bool feet = true;                   ///< world.feet
   int population = 0;                 ///< evolution.population of the config
+  GenerationSize per_generation;      ///< bodies per generation as run (not the config's P for CMA-ES)
   int generations = 0;                ///< generations present in individuals.csv
   std::int64_t bodies_tested = 0;     ///< rows of individuals.csv
   int best_steps = 0;                 ///< the most steps any body took

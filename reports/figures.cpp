@@ -21,7 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string RunLabel(const RunData& run) {
-  return run.name + " (P " + std::to_string(run.config.evolution.population) + ", " + Num(run.SlopeDeg()) +
+  // The bodies a generation as run: a CMA-ES run's generations hold lambda, not the config's P.
+  return run.name + " (" + std::string(ToString(run.config.evolution.algorithm)) + ", " +
+         ToText(BodiesPerGeneration(run)) + " a generation, " + Num(run.SlopeDeg()) +
          " deg, feet " + (run.config.world.feet ? "on" : "off") + ", " + std::string(ToString(run.config.fitness.function)) + ")";
 }
 
@@ -190,7 +192,7 @@ std::vector<Figure> WriteBodiesTestedFigures(const std::string& dir, const std::
       const RunSummary& s = runs[i].summary;
       gp << (i ? ", \\\n     " : "") << Quoted(f.data_files[i]) << " using 1:" << column << " with "
          << (column == 3 ? "steps" : "lines") << " lw 2 title "
-         << Quoted(s.name + " (" + std::to_string(s.population) + " x " + std::to_string(s.generations) + ")");
+         << Quoted(s.name + " (" + ToText(s.per_generation) + " x " + std::to_string(s.generations) + ")");
     }
     gp << "\n" << Epilogue(f.stem);
     Write(dir, f.stem + ".gp", gp.str());

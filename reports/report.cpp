@@ -326,9 +326,10 @@ ReportResult BuildReport(const std::vector<std::string>& run_dirs, const std::st
     const Config& c = run.config;
     nav << "<li><a href=\"#run-" << Html(label) << "\">" << Html(run.name) << "</a></li>\n";
     body << "<section id=\"run-" << Html(label) << "\">\n<h2>Run " << Html(run.name) << "</h2>\n"
-         << "<table class=\"summary\"><tr><th>population</th><th>generations</th><th>bodies tested</th>"
+         << "<table class=\"summary\"><tr><th>algorithm</th><th>bodies a generation</th><th>generations</th><th>bodies tested</th>"
          << "<th>incline</th><th>feet</th><th>fitness</th><th>seed</th><th>best steps</th><th>best fitness</th>"
-         << "<th>wall time</th></tr>\n<tr><td class=\"num\">" << c.evolution.population << "</td><td class=\"num\">"
+         << "<th>wall time</th></tr>\n<tr><td>" << Html(s.algorithm) << "</td><td class=\"num\">"
+         << Html(ToText(s.per_generation)) << "</td><td class=\"num\">"
          << s.generations << "</td><td class=\"num\">" << s.bodies_tested << "</td><td class=\"num\">"
          << Num(s.slope_deg) << "&deg;" << (c.genes[Index(Gene::slope)].evolve ? " (evolved)" : "") << "</td><td>"
          << (c.world.feet ? "on" : "off") << "</td><td>" << Html(ToString(c.fitness.function)) << "</td><td class=\"num\">"
@@ -372,12 +373,13 @@ ReportResult BuildReport(const std::vector<std::string>& run_dirs, const std::st
     result.figures += static_cast<int>(figures.size());
     nav << "<li><a href=\"#comparison\">Comparison</a></li>\n";
     body << "<section id=\"comparison\">\n<h2>Comparison</h2>\n<table class=\"summary\"><tr><th>run</th>"
-         << "<th>population x generations</th><th>bodies tested</th><th>incline</th><th>feet</th>"
+         << "<th>algorithm</th><th>bodies a generation x generations</th><th>bodies tested</th><th>incline</th><th>feet</th>"
          << "<th>best steps</th><th>best fitness</th><th>final mean steps</th></tr>\n";
     for (const ComparedRun& r : compared) {
       const RunSummary& s = r.summary;
-      body << "<tr><td><a href=\"#run-" << Html(r.label) << "\">" << Html(s.name) << "</a></td><td class=\"num\">"
-           << s.population << " x " << s.generations << "</td><td class=\"num\">" << s.bodies_tested
+      body << "<tr><td><a href=\"#run-" << Html(r.label) << "\">" << Html(s.name) << "</a></td><td>"
+           << Html(s.algorithm) << "</td><td class=\"num\">" << Html(ToText(s.per_generation)) << " x "
+           << s.generations << "</td><td class=\"num\">" << s.bodies_tested
            << "</td><td class=\"num\">" << Num(s.slope_deg) << "&deg;</td><td>" << (s.feet ? "on" : "off")
            << "</td><td class=\"num\">" << s.best_steps << "</td><td class=\"num\">" << Num(s.best_fitness)
            << "</td><td class=\"num\">" << Num(s.final_mean_steps, "%.3g") << "</td></tr>\n";

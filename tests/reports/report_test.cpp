@@ -14,6 +14,7 @@
 #include "core/input_error.hpp"
 #include "evo/run_directory.hpp"
 #include "report_test_support.hpp"
+#include "reports/figure_data.hpp"
 #include "reports/run_data.hpp"
 #include "reports/synthetic_run.hpp"
 
@@ -241,6 +242,33 @@ TEST(Report, ComparesPopulationsSlopesAndFeetOnCommonAxes) {
   const Csv feet = ReadCsv(out / "comparison" / "feet.csv");
   EXPECT_EQ(feet.At(3, "feet"), 0);
   EXPECT_NE(ReadText(out / "index.html").find("id=\"comparison\""), std::string::npos);
+}
+
+// A CMA-ES generation holds lambda bodies, not the config's population: the report says what ran.
+TEST(Report, BodiesPerGenerationAreThoseOfTheRunNotTheConfig) {
+  RunData run;
+  for (int g : {0, 0, 0, 1, 1, 1, 1, 1, 1, 2, 2, 2}) run.individuals.push_back(IndividualRow{g});
+  const GenerationSize size = BodiesPerGeneration(run);
+  EXPECT_EQ(size.fewest, 3);
+  EXPECT_EQ(size.most, 6);
+  EXPECT_EQ(ToText(size), "3 to 6");
+  EXPECT_EQ(ToText(GenerationSize{8, 8}), "8");
+
+  if (!PdwHas("evolve")) GTEST_SKIP() << "this build has no pdw evolve";
+  const fs::path d = FreshDir("cmaes_run");
+  const fs::path config = FreshDir("cmaes_config") / "cmaes.yaml";
+  WriteText(config, "simulation:\n  max_time: 0.3\nevolution: {algorithm: cmaes, population: 40, generations: 2, "
+                    "seed: 3, cmaes_population: 5}\n");
+  const CommandResult r = Pdw("evolve --config " + config.string() + " --out " + d.string() + " --workers 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const fs::path out = FreshDir("cmaes_report");
+  ReportOptions options;
+  options.render = false;
+  options.gait = false;
+  BuildReport({d.string()}, out.string(), options);
+  const std::string page = ReadText(out / "index.html");
+  EXPECT_NE(page.find("<td>cmaes</td><td class=\"num\">5</td>"), std::string::npos) << page.substr(0, 3000);
+  EXPECT_EQ(page.find("<td class=\"num\">40</td>"), std::string::npos);
 }
 
 TEST(Report, SameRunNameTwiceGetsTwoFolders) {
