@@ -116,7 +116,10 @@ ChampionBody LoadChampionBody(const RunData& run) {
   const fs::path sweep = fs::path(run.dir) / kRunAnalysisDir / "bifurcation.csv";
   // NOTE: a sweep with nothing to draw (no gait at any slope) is pdw analyze's own output, not an
   // error: the report, like pdw analyze, draws no diagram of it (gnuplot failed on its empty plot).
-  if (fs::is_regular_file(sweep) && CheckBifurcationCsv(sweep.string())) b.bifurcation_csv = sweep.string();
+  if (fs::is_regular_file(sweep)) {
+    b.swept = true;
+    if (CheckBifurcationCsv(sweep.string())) b.bifurcation_csv = sweep.string();
+  }
   return b;
 }
 

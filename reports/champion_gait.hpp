@@ -29,6 +29,8 @@ struct ChampionBody {
   /// RUN_DIR/analysis/bifurcation.csv when a sweep left one with something to draw (its header
   /// and every cell checked), else empty.
   std::string bifurcation_csv;
+  /// RUN_DIR/analysis/bifurcation.csv exists and is pdw analyze's (with or without a gait to draw).
+  bool swept = false;
 };
 
 /// Reads the champion's genome the way `pdw render --run RUN --champion` does. Throws InputError

@@ -150,7 +150,7 @@ void ChampionHtml(std::ostringstream& h, const RunData& run, const std::string& 
 }
 
 void GaitHtml(std::ostringstream& h, const ChampionGait& g, const std::string& folder,
-              const std::vector<Figure>& figures, bool swept) {
+              const std::vector<Figure>& figures, const ChampionBody& champion) {
   h << "<h3>The champion's gait</h3>\n<table class=\"gait\"><caption>Re-simulated from this run's files and "
        "analysed (pdw analyze --no-robustness)</caption>\n<tr><th>quantity</th><th>value</th></tr>\n";
   auto row = [&](const char* name, const std::string& v) {
@@ -167,10 +167,13 @@ void GaitHtml(std::ostringstream& h, const ChampionGait& g, const std::string& f
   row("certified", g.certified ? "yes" : "no");
   h << "<tr><td>verdict</td><td>" << Html(g.verdict) << "</td></tr>\n</table>\n";
   for (const Figure& f : figures) FigureHtml(h, folder, f);
-  if (!swept) {
+  if (!champion.swept) {
     h << "<p class=\"files\">No bifurcation diagram: no slope sweep in this run directory. "
          "<code>pdw analyze --run RUN_DIR --champion --no-robustness --out RUN_DIR/analysis --sweep "
          "slope=A:B:N</code> leaves one, and the next report draws it.</p>\n";
+  } else if (champion.bifurcation_csv.empty()) {
+    h << "<p class=\"files\">No bifurcation diagram: the slope sweep in <code>" << kRunAnalysisDir
+      << "/bifurcation.csv</code> found no periodic gait at any of its slopes.</p>\n";
   }
 }
 
@@ -348,7 +351,7 @@ ReportResult BuildReport(const std::vector<std::string>& run_dirs, const std::st
       const std::vector<Figure> gait_figures = WriteChampionGaitFigures(gait_folder.string(), champions[i], gait);
       RunGnuplot(gait_folder.string(), gait_figures);
       result.figures += static_cast<int>(gait_figures.size());
-      GaitHtml(body, gait, label + "/gait", gait_figures, !champions[i].bifurcation_csv.empty());
+      GaitHtml(body, gait, label + "/gait", gait_figures, champions[i]);
     }
     body << "</section>\n";
   }

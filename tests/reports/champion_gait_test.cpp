@@ -120,6 +120,25 @@ TEST(ChampionGait, ReportShowsClassCertificateAndEveryFigureThenTheSweepItFinds)
   EXPECT_NE(html.find("walker_run/gait/bifurcation.png"), std::string::npos);
   EXPECT_EQ(html.find("No bifurcation diagram"), std::string::npos);
 
+  // A sweep that found no gait at any slope (pdw analyze's own output, nothing to draw): the page
+  // says so rather than that no sweep was run.
+  {
+    Continuation none;
+    for (int i = 0; i < 3; ++i) {
+      ContinuationPoint p;
+      p.parameter = (4.0 + i) * M_PI / 180.0;
+      p.fixed_point.period = 1;  // as pdw analyze leaves an orbit it did not find: the period asked
+      p.fell = true;
+      none.points.push_back(p);
+    }
+    WriteText(run / kRunAnalysisDir / "bifurcation.csv", BifurcationCsv(none));
+  }
+  BuildReport({run.string()}, out.string(), options);
+  EXPECT_FALSE(fs::exists(gait / "bifurcation.png"));
+  html = ReadText(out / "index.html");
+  EXPECT_NE(html.find("found no periodic gait at any of its slopes"), std::string::npos);
+  EXPECT_EQ(html.find("no slope sweep in this run directory"), std::string::npos);
+
   // The sweep removed: the next report into the same folder leaves no stale diagram behind.
   fs::remove_all(run / kRunAnalysisDir);
   BuildReport({run.string()}, out.string(), options);
