@@ -27,4 +27,4 @@ target_compile_definitions(sim_bench PRIVATE PDW_SOURCE_DIR="${PROJECT_SOURCE_DI
 # (docs/benchmarks.md, "## Search comparison"; Makefile.experiments search-compare). A program, not
 # a timing benchmark: it reads finished run directories.
 add_executable(search_compare search_compare.cpp)
-target_link_libraries(search_compare PRIVATE pdw::walker_analysis pdw::evo pdw_options)
+target_link_libraries(search_compare PRIVATE pdw::reports pdw::walker_analysis pdw::evo pdw_options)

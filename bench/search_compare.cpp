@@ -1,7 +1,7 @@
 // search_compare: what a batch of finished `pdw evolve` runs found within one evaluation budget
 // (docs/benchmarks.md, "## Search comparison"; `make -f Makefile.experiments search-compare`).
 //
-//   search_compare --budget N --trace TRACE.csv RUN_DIR...   > runs.csv
+//   search_compare --budget N --trace TRACE.csv [--page DIR] RUN_DIR...   > runs.csv
 //
 // For each run it reads config.yaml, individuals.csv and generations.csv, looks only at the bodies
 // with id < N (so every algorithm is judged on the same first N bodies, whatever its generation
@@ -24,6 +24,10 @@
 // TRACE.csv gets, per run, the best certified steps so far after every budget/64 bodies:
 //   run, evaluations, best_certified_steps
 //
+// With --page, DIR (new) gets the comparison's page (reports/search_summary.hpp): per algorithm and
+// setting (the incline, or "slope evolved"), the median and spread over seeds of the best certified
+// steps against evaluations, and the success rates.
+//
 // Exit 0; 2 on bad usage or an unreadable run (one line on stderr naming the file).
 
 #include <cmath>
@@ -39,6 +43,7 @@
 #include "core/genome.hpp"
 #include "core/input_error.hpp"
 #include "evo/run_format.hpp"
+#include "reports/search_summary.hpp"
 #include "sim/evaluation.hpp"
 #include "sim/gait.hpp"
 #include "walker_analysis/walker_analysis.hpp"
@@ -84,7 +89,7 @@ std::string Csv(double v) {
 
 int Run(int argc, char** argv) {
   std::int64_t budget = 0;
-  std::string trace_path;
+  std::string trace_path, page_dir;
   std::vector<std::string> runs;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -92,12 +97,14 @@ int Run(int argc, char** argv) {
       budget = std::atoll(argv[++i]);
     } else if (a == "--trace" && i + 1 < argc) {
       trace_path = argv[++i];
+    } else if (a == "--page" && i + 1 < argc) {
+      page_dir = argv[++i];
     } else {
       runs.push_back(a);
     }
   }
   if (budget <= 0 || trace_path.empty() || runs.empty()) {
-    std::fprintf(stderr, "usage: search_compare --budget N (>= 1) --trace TRACE.csv RUN_DIR...\n");
+    std::fprintf(stderr, "usage: search_compare --budget N (>= 1) --trace TRACE.csv [--page DIR] RUN_DIR...\n");
     return 2;
   }
   // NOTE: never overwrite a file this program did not create (the trace is new or refused).
@@ -105,6 +112,11 @@ int Run(int argc, char** argv) {
     std::fprintf(stderr, "search_compare: %s exists; give a new file\n", trace_path.c_str());
     return 2;
   }
+  if (!page_dir.empty() && std::filesystem::exists(page_dir)) {
+    std::fprintf(stderr, "search_compare: %s exists; give a new folder\n", page_dir.c_str());
+    return 2;
+  }
+  std::vector<reports::SearchRunResult> results;
   std::ofstream trace(trace_path);
   trace << "run,evaluations,best_certified_steps\n";
   std::printf(
@@ -149,11 +161,17 @@ int Run(int argc, char** argv) {
     int analysed = 0;
     WalkerAnalysisOptions options;
     options.robustness = false;
+    reports::SearchRunResult result;
+    const GeneBounds& slope = config.genes[Index(Gene::slope)];
+    result.run = dir;
+    result.group = std::string(ToString(config.evolution.algorithm)) + ", " +
+                   (slope.evolve ? std::string("slope evolved") : Csv(config.world.slope_deg) + " deg");
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const Row& r = rows[i];
       best = std::max(best, CertifiedStepsOf(r, scale));
       if ((static_cast<std::int64_t>(i) + 1) % every == 0 || i + 1 == rows.size()) {
         trace << dir << "," << i + 1 << "," << Csv(best) << "\n";
+        result.trace.emplace_back(static_cast<std::int64_t>(i) + 1, best);
       }
       Found* slot = r.gait == GaitClass::kWalk ? &walker : r.gait == GaitClass::kRun ? &runner : nullptr;
       // NOTE: the screen. A reused row's genome was judged at an earlier id (a GA survivor, a
@@ -176,6 +194,16 @@ int Run(int argc, char** argv) {
                 static_cast<long long>(runner.id), runner.steps, runner.period, Csv(runner.max_multiplier).c_str(),
                 analysed, Csv(wall).c_str());
     std::fflush(stdout);
+    result.evaluations = static_cast<std::int64_t>(rows.size());
+    result.best_certified_steps = best;
+    result.first_walker = walker.id;
+    result.first_runner = runner.id;
+    result.wall_time = wall;
+    results.push_back(std::move(result));
+  }
+  if (!page_dir.empty()) {
+    std::filesystem::create_directories(page_dir);
+    reports::WriteSearchComparisonPage(page_dir, results, budget);
   }
   return 0;
 }

@@ -11,6 +11,7 @@ add_library(pdw_reports
   champion_gait.cpp
   process.cpp
   report.cpp
+  search_summary.cpp
 )
 add_library(pdw::reports ALIAS pdw_reports)
 # Headers are included as "reports/..." from the project root.

@@ -7,6 +7,7 @@ add_executable(reports_tests
   report_test.cpp
   champion_gait_test.cpp
   search_figures_test.cpp
+  search_summary_test.cpp
   run_data_test.cpp
   report_browser_test.cpp
   escape_test.cpp
