@@ -11,6 +11,8 @@ add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE pdw::render pdw::evo benchmark::benchmark PkgConfig::BENCH_OSMESA
                       PkgConfig::BENCH_FFMPEG pdw_options)
 target_compile_definitions(render_bench PRIVATE PDW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# tests/render/decoded_video.hpp: the MP4 decoder the renderer's tests use.
+target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # Report build time of a 32 x 1200 run (docs/benchmarks.md, "## Reports").
 add_executable(report_bench report_bench.cpp)

@@ -17,10 +17,6 @@
 #include <string>
 #include <vector>
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-}
 
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
@@ -30,6 +26,7 @@ extern "C" {
 #include "core/genome.hpp"
 #include "render/framebuffer.hpp"
 #include "render/gl_context.hpp"
+#include "render/decoded_video.hpp"  // tests/render: the MP4 decoded back
 #include "render/playback.hpp"
 #include "render/scene.hpp"
 #include "render/text_overlay.hpp"
@@ -199,44 +196,6 @@ void BM_SimulateAndRecord10s(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulateAndRecord10s)->Unit(benchmark::kMillisecond);
 
-// The luma planes of every frame of a video file, decoded (for the encoder's PSNR).
-std::vector<std::vector<std::uint8_t>> DecodeLuma(const std::string& path) {
-  std::vector<std::vector<std::uint8_t>> planes;
-  AVFormatContext* fmt = nullptr;
-  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) return planes;
-  avformat_find_stream_info(fmt, nullptr);
-  const int index = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-  const AVCodec* codec = avcodec_find_decoder(fmt->streams[index]->codecpar->codec_id);
-  AVCodecContext* ctx = avcodec_alloc_context3(codec);
-  avcodec_parameters_to_context(ctx, fmt->streams[index]->codecpar);
-  avcodec_open2(ctx, codec, nullptr);
-  AVPacket* pkt = av_packet_alloc();
-  AVFrame* frame = av_frame_alloc();
-  auto receive = [&] {
-    while (avcodec_receive_frame(ctx, frame) == 0) {
-      std::vector<std::uint8_t> y(std::size_t(frame->width) * frame->height);
-      for (int r = 0; r < frame->height; ++r) {
-        std::copy_n(frame->data[0] + std::ptrdiff_t(r) * frame->linesize[0], frame->width, &y[std::size_t(r) * frame->width]);
-      }
-      planes.push_back(std::move(y));
-    }
-  };
-  while (av_read_frame(fmt, pkt) >= 0) {
-    if (pkt->stream_index == index) {
-      avcodec_send_packet(ctx, pkt);
-      receive();
-    }
-    av_packet_unref(pkt);
-  }
-  avcodec_send_packet(ctx, nullptr);
-  receive();
-  av_frame_free(&frame);
-  av_packet_free(&pkt);
-  avcodec_free_context(&ctx);
-  avformat_close_input(&fmt);
-  return planes;
-}
-
 // Colour conversion and x264 alone: 331 frames (the video's count) cycled from 30 rendered ones.
 // Arg: the x264 preset, 0 = superfast (pdw's default), 1 = ultrafast, 2 = veryfast. The file's
 // luma PSNR against the frames' own conversion (the encoder's loss alone) and its size are
@@ -267,7 +226,7 @@ void BM_ConvertAndEncode720p(benchmark::State& state) {
   std::error_code ignored;
   state.counters["file_kB"] = double(std::filesystem::file_size(path, ignored)) / 1e3;
   // PSNR of the decoded luma against the source frames' luma (RgbToYuv420's, what x264 was given).
-  const auto decoded = DecodeLuma(path);
+  const auto decoded = pdw::render::testing_support::Decode(path).luma;
   const int w = frames.front().width, h = frames.front().height;
   std::vector<std::uint8_t> y(std::size_t(w) * h), u(std::size_t(w) * h / 4), v(std::size_t(w) * h / 4);
   std::uint8_t* planes[3] = {y.data(), u.data(), v.data()};
