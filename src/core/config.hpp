@@ -234,6 +234,12 @@ struct EvolutionDef {
   /// without robustness), and the fittest certified one becomes the champion; none certified
   /// leaves the champion the fittest ever.
   int certify_top = 0;                 ///< bodies certified at the end (range [0, 1000]; 0: none, the champion is the fittest)
+  /// The hall of walkers (docs/search.md, "The hall of walkers"): with N > 0 the run keeps, from
+  /// every generation, the N distinct bodies with at least 20 class steps whose lives come closest
+  /// to repeating (the smaller section return error at period 1 or 2, Evaluation::limit_cycle), in
+  /// the checkpoint; certify_top's candidates are then the fittest ever, the hall (closest first)
+  /// and the last generation's by fitness, and the first certified is the champion.
+  int certify_hall = 0;                ///< walkers kept for certification (range [0, 1000]; 0: none, the last generation only)
   MapElitesDef map_elites;             ///< evolution.map_elites.*: the archive and its variation
   bool operator==(const EvolutionDef&) const = default;
 };

@@ -116,6 +116,7 @@ void VisitConfigFields(Config& c, Visitor& v) {
   v.Integer("refine_evaluations", c.evolution.refine_evaluations, 4, 10000);
   v.Integer("restart_stall", c.evolution.restart_stall, 0, 1000000);
   v.Integer("certify_top", c.evolution.certify_top, 0, 1000);
+  v.Integer("certify_hall", c.evolution.certify_hall, 0, 1000);
   {
     MapElitesDef& m = c.evolution.map_elites;
     // NOTE: an axis's edges take any finite value a descriptor may have; whether min < max is

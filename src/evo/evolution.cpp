@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <limits>
 
 #include "evo/evaluator.hpp"
 #include "evo/population.hpp"
@@ -45,6 +46,7 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
     }
     search->Tell(pop, g);
     state.search_state = search->SaveState();
+    if (e.certify_hall > 0) UpdateHall(state.hall, pop, g, e.certify_hall);
     // The champion: highest fitness ever; the earliest wins a tie.
     for (const Individual& ind : pop) {
       if (!state.champion || ind.result.fitness > state.champion->result.fitness) {
@@ -77,8 +79,14 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
       for (const Individual* c : CertificationCandidates(state, e.certify_top)) {
         if (!hooks.certify(*c)) continue;
         if (c->id != state.champion->id) {
+          // A hall member keeps the generation it was born in (the checkpoint's champion_generation
+          // is checked against individuals.csv on resume); any other candidate is of generation g.
+          int born = g;
+          for (const HallEntry& h : state.hall) {
+            if (&h.individual == c) born = h.generation;
+          }
           state.champion = *c;
-          state.champion_generation = g;
+          state.champion_generation = born;
         }
         break;
       }
@@ -108,9 +116,36 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
   }
 }
 
+double HallError(const Evaluation& result) {
+  double error = std::numeric_limits<double>::infinity();
+  for (int i : {0, 1}) {
+    const double e = result.limit_cycle.return_error[static_cast<std::size_t>(i)];
+    if (e >= 0) error = std::min(error, e);
+  }
+  return error;
+}
+
+void UpdateHall(std::vector<HallEntry>& hall, const Population& generation, int g, int size) {
+  for (const Individual& ind : generation) {
+    if (ind.result.gait.class_steps < kCertifiedMinClassSteps) continue;
+    // NOTE: a survivor or a duplicate of a kept genome is the same body with the same life (the
+    // evaluation is a pure function of the genome); the first one kept, the earliest, stays.
+    bool seen = false;
+    for (const HallEntry& h : hall) seen = seen || h.individual.genome == ind.genome;
+    if (!seen) hall.push_back({ind, g});
+  }
+  std::stable_sort(hall.begin(), hall.end(), [](const HallEntry& a, const HallEntry& b) {
+    const double ea = HallError(a.individual.result), eb = HallError(b.individual.result);
+    if (ea != eb) return ea < eb;
+    return a.individual.id < b.individual.id;
+  });
+  if (static_cast<int>(hall.size()) > size) hall.resize(static_cast<std::size_t>(size));
+}
+
 std::vector<const Individual*> CertificationCandidates(const RunState& state, int top) {
   std::vector<const Individual*> ranked;
   if (state.champion) ranked.push_back(&*state.champion);
+  for (const HallEntry& h : state.hall) ranked.push_back(&h.individual);
   std::vector<const Individual*> pop;
   for (const Individual& ind : state.population) pop.push_back(&ind);
   std::stable_sort(pop.begin(), pop.end(),

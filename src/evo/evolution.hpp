@@ -50,13 +50,26 @@ struct EvolveHooks {
   std::function<bool(const Individual&)> certify;
 };
 
-/// evolution.certify_top's candidates: the run's champion (the fittest ever), then the last
+/// evolution.certify_top's candidates: the run's champion (the fittest ever), then the hall
+/// (state.hall, closest to a cycle first; empty without evolution.certify_hall), then the last
 /// generation's bodies by fitness (highest first; a tie keeps population order), one per distinct
 /// genome, each with at least kCertifiedMinClassSteps class steps, at most `top` of them.
 std::vector<const Individual*> CertificationCandidates(const RunState& state, int top);
 
 /// A certified walker takes at least this many double steps of its class (docs/gaits.md).
 inline constexpr int kCertifiedMinClassSteps = 20;
+
+/// How far a life is from repeating, for the hall: the smaller of its section return errors at
+/// periods 1 and 2 (LimitCycle::return_error; dimensionless, >= 0), the periods a certificate
+/// accepts; +infinity when neither was measured (too few touchdowns of foot A).
+double HallError(const Evaluation& result);
+
+/// evolution.certify_hall: `hall` (best first, at most `size`) with the bodies of `generation`
+/// (evaluated, born in generation `g`) that have at least kCertifiedMinClassSteps class steps
+/// merged in, ordered by HallError and then by id (the earlier body first), one per distinct genome
+/// (the first kept), cut to `size`. A pure function of its arguments: the same hall for any number
+/// of workers, and after a resume, which reads the hall back from the checkpoint.
+void UpdateHall(std::vector<HallEntry>& hall, const Population& generation, int g, int size);
 
 /// Runs (or resumes) an evolution, its evaluations on `backend` (threads or MPI ranks; the results
 /// do not depend on which). Setting `stop` abandons the generation in progress; the last

@@ -19,6 +19,7 @@
 
 #include "core/input_error.hpp"
 #include "evo/algorithm_state.hpp"
+#include "evo/evolution.hpp"
 #include "util/atomic_file.hpp"
 #include "util/fnv1a.hpp"
 
@@ -165,6 +166,46 @@ class CheckpointReader {
   const Config& config_;
 };
 
+/// The checkpoint's "hall" (evolution.certify_hall) into state.hall, checked against what a run of
+/// `config` could have written: at most certify_hall entries, each a valid individual born in a
+/// generation 0..state.generation (its id in that generation's range when generations have `p`
+/// individuals, p > 0), a walker of at least kCertifiedMinClassSteps class steps, genomes
+/// distinct, in UpdateHall's order. The CSV check (Resume) then matches each to its row.
+void ReadHall(const CheckpointReader& r, const json& j, const Config& config, std::int64_t p, RunState& state) {
+  const int size = config.evolution.certify_hall;
+  if (!j.is_array() || j.size() > static_cast<std::size_t>(size)) {
+    r.Fail("state.hall", "must be a list of at most evolution.certify_hall = " + std::to_string(size) + " walkers");
+  }
+  state.hall.clear();
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string key = "state.hall[" + std::to_string(i) + "]";
+    r.ExactKeys(j[i], key, {"generation", "individual"});
+    HallEntry h;
+    h.generation = static_cast<int>(r.Whole(j[i], key + ".", "generation", 0, state.generation));
+    h.individual = IndividualFromJson(j[i].at("individual"), config, state.next_id, r.path(), key + ".individual");
+    const Individual& ind = h.individual;
+    if (ind.id < 0 || (p > 0 && ind.id / p != h.generation)) {
+      r.Fail(key + ".individual.id", "is not an id of generation " + std::to_string(h.generation));
+    }
+    if (ind.result.gait.class_steps < kCertifiedMinClassSteps) {
+      r.Fail(key + ".individual.result", "has fewer than " + std::to_string(kCertifiedMinClassSteps) +
+                                             " class steps: not a walker the hall keeps");
+    }
+    for (const HallEntry& o : state.hall) {
+      if (o.individual.genome == ind.genome) r.Fail(key + ".individual.genes", "repeats an earlier entry's genome");
+    }
+    state.hall.push_back(std::move(h));
+  }
+  // UpdateHall of the hall itself changes nothing exactly when it is in the hall's order.
+  std::vector<HallEntry> ordered = state.hall;
+  UpdateHall(ordered, {}, 0, size);
+  for (std::size_t i = 0; i < ordered.size(); ++i) {
+    if (ordered[i].individual.id != state.hall[i].individual.id) {
+      r.Fail("state.hall", "is not in the hall's order (closest to a cycle first, then by id)");
+    }
+  }
+}
+
 }  // namespace
 
 RunLock& RunLock::operator=(RunLock&& o) noexcept {
@@ -237,6 +278,7 @@ RunDirectory RunDirectory::Create(const std::string& dir, const Config& config) 
   CleanTemporaries(dir);
   run.config_hash_ = Hex(Fnv1a(yaml));
   run.seed_ = config.evolution.seed;
+  run.keeps_hall_ = config.evolution.certify_hall > 0;
   WriteFileAtomically(run.Path(kConfigFile), yaml);
   WriteFileAtomically(run.Path(kIndividualsFile), IndividualsHeader());
   WriteFileAtomically(run.Path(kGenerationsFile), GenerationsHeader());
@@ -284,9 +326,16 @@ RunDirectory RunDirectory::Resume(const std::string& dir, const Config& config, 
     if (!j.at("checksum").is_number_unsigned() || j.at("checksum").get<std::uint64_t>() != Fnv1a(s.dump())) {
       r.Fail("checksum", "damaged checkpoint (checksum mismatch)");
     }
-    r.ExactKeys(s, "state", {"run", "generation", "next_id", "finished", "stop_reason", "individuals_bytes",
-                             "generations_bytes", "champion", "champion_generation", "algorithm",
-                             "algorithm_version", "algorithm_state"});
+    // NOTE: "hall" only with evolution.certify_hall, so every other run's checkpoint is as before.
+    if (config.evolution.certify_hall > 0) {
+      r.ExactKeys(s, "state", {"run", "generation", "next_id", "finished", "stop_reason", "individuals_bytes",
+                               "generations_bytes", "champion", "champion_generation", "algorithm",
+                               "algorithm_version", "algorithm_state", "hall"});
+    } else {
+      r.ExactKeys(s, "state", {"run", "generation", "next_id", "finished", "stop_reason", "individuals_bytes",
+                               "generations_bytes", "champion", "champion_generation", "algorithm",
+                               "algorithm_version", "algorithm_state"});
+    }
     // Bound to its run: the config it was made with (as on file and as given) and the seed.
     const json& bind = s.at("run");
     r.ExactKeys(bind, "state.run", {"config_hash", "seed"});
@@ -367,6 +416,7 @@ RunDirectory RunDirectory::Resume(const std::string& dir, const Config& config, 
                                             state.algorithm + "'s state");
     }
     codec->load(s.at("algorithm_state"), config, cp, state);
+    if (e.certify_hall > 0) ReadHall(r, s.at("hall"), config, p, state);
 
     // The CSVs: as long as the checkpoint says, ending at a row's end, holding exactly the rows of
     // generations 0..g, whose last generation and champion are the checkpoint's.
@@ -413,6 +463,13 @@ RunDirectory RunDirectory::Resume(const std::string& dir, const Config& config, 
           CsvFail(ind_path, row, "fitness", "is not the checkpoint's; the checkpoint belongs to another run");
         }
       }
+      for (const HallEntry& h : state.hall) {
+        if (rows == h.individual.id && (row.values[c_fit] != h.individual.result.fitness ||
+                                        row.values[c_gen] != double(h.generation))) {
+          CsvFail(ind_path, row, "fitness", "is not the checkpoint's hall entry's (fitness, generation); "
+                                            "the checkpoint belongs to another run");
+        }
+      }
       ++rows;
     }, ind_size);
     if (p == 0 && rows != state.next_id) {
@@ -438,6 +495,7 @@ RunDirectory RunDirectory::Resume(const std::string& dir, const Config& config, 
     }
     run.config_hash_ = ConfigHash(config);
     run.seed_ = config.evolution.seed;
+    run.keeps_hall_ = e.certify_hall > 0;
 
     // Every check passed: from here on the run is changed.
     CleanTemporaries(dir);
@@ -477,6 +535,13 @@ void RunDirectory::WriteCheckpoint(const RunState& state) {
             {"algorithm", state.algorithm},
             {"algorithm_version", codec->version},
             {"algorithm_state", codec->save(state)}};
+  if (keeps_hall_) {
+    json hall = json::array();
+    for (const HallEntry& h : state.hall) {
+      hall.push_back({{"generation", h.generation}, {"individual", IndividualToJson(h.individual)}});
+    }
+    s["hall"] = std::move(hall);
+  }
   const std::string body = s.dump();
   const json j = {{"format", "pdw-checkpoint"}, {"version", kCheckpointVersion}, {"checksum", Fnv1a(body)}, {"state", s}};
   WriteFileAtomically(Path(kCheckpointFile), j.dump() + "\n");

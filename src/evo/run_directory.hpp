@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/config.hpp"
 #include "evo/evaluator.hpp"
@@ -22,6 +23,12 @@
 namespace pdw {
 
 /// The state a run resumes from.
+/// A walker kept by evolution.certify_hall, with the generation it was first evaluated in.
+struct HallEntry {
+  Individual individual;
+  int generation = -1;
+};
+
 struct RunState {
   int generation = -1;         ///< last complete generation (-1: none yet)
   std::int64_t next_id = 0;
@@ -32,6 +39,9 @@ struct RunState {
   nlohmann::json search_state;
   std::optional<Individual> champion;
   int champion_generation = -1;
+  /// evolution.certify_hall: the run's walkers closest to a cycle so far (UpdateHall, evo/
+  /// evolution.hpp), best first; empty with the option off (and then not in the checkpoint).
+  std::vector<HallEntry> hall;
   bool finished = false;
   std::string stop_reason;     ///< why it finished: generations, target_fitness, target_steps, max_evaluations, converged
 };
@@ -87,6 +97,7 @@ class RunDirectory {
   std::string dir_;
   std::string config_hash_;
   std::uint64_t seed_ = 0;
+  bool keeps_hall_ = false;  // evolution.certify_hall: the checkpoint holds state.hall
   RunLock lock_;
 };
 
