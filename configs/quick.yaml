@@ -1,15 +1,17 @@
 # The README's main job (scripts/demo): a small evolution, then the champion's video and the report.
 # The reference walker's world (configs/reference.yaml): a 5 degree incline, feet, short arms, the
 # leg, hip and foot ranges that walkers need, and the launch state (v_ini, omega_ini) evolved with the
-# body. The paper's GA on eq. 1, P = 128 for 120 generations (15,360 bodies), with GA restarts
+# body. The paper's GA, P = 128 for 120 generations (15,360 bodies), on the staged fitness (eq. 1 until
+# a body walks a cycle, then times 1 + class steps x its cycle's reward), with GA restarts
 # (restart_stall 15: a line whose best has not risen 1% in 15 generations, none of its bodies alive
-# at the timer, is drawn afresh) and the certified champion (certify_top 8: at the end the fittest of
-# the 8 best distinct bodies with >= 20 class steps that the gait analysis certifies is the
-# champion). Measured on 5 seeds (docs/search.md, "Measured on the quick job: P = 256, restarts and
-# the certified champion"): 2 of 5 champions are certified walkers (seed 3: period 1, max
-# |multiplier| 0.841; seed 4, the demo's: 0.898), against 1 of 5 without the two options; seeds 1
-# and 5 walk to the timer uncertified, seed 2 stalls at 3 steps. 75 to 223 s of CPU (the most with
-# a walking population and 8 certifications), so about 40 s to 2 minutes of wall time on 2 idle cores.
+# at the timer, is drawn afresh) and the certified champion (certify_top 8: at the end the fittest
+# ever, then the hall of walkers, certify_hall 8: the 8 distinct bodies with >= 20 class steps of the
+# whole run whose lives come closest to repeating, are analysed, and the first that the gait
+# analysis certifies is the champion). Measured on 5 seeds (docs/search.md, "Measured on the quick
+# job: the staged fitness and the hall of walkers (session 6)"): 3 of 5 champions are certified
+# walkers (seed 3: period 1, max |multiplier| 0.729; seed 4, the demo's: 0.740; seed 5: 0.581),
+# against 2 of 5 with eq. 1; seeds 1 and 2 find no walker (4 and 3 steps). 64 to 146 s of CPU, so
+# about 40 s to 1.5 minutes of wall time on 2 idle cores (the certification runs on one thread).
 world:
   slope_deg: 5
   feet: true
@@ -19,7 +21,7 @@ simulation:
 body:
   arm_length_fraction: 0.5
 fitness:
-  function: walking
+  function: staged
 evolution:
   population: 128
   generations: 120
@@ -27,6 +29,7 @@ evolution:
   mutation_scale: mixed
   restart_stall: 15
   certify_top: 8
+  certify_hall: 8
 genes:
   r_foot: {min: 0.05, max: 0.1}
   l_l1: {min: 0.25, max: 0.5}
