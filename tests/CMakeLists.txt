@@ -46,6 +46,7 @@ add_executable(core_tests
   evo/cmaes_test.cpp
   evo/search_ga_test.cpp
   evo/ga_restart_test.cpp
+  evo/ga_islands_test.cpp
   evo/evolution_hall_test.cpp
   evo/search_cmaes_test.cpp
   evo/search_map_elites_test.cpp

@@ -228,6 +228,11 @@ struct EvolutionDef {
   /// to the timer, the next generation is drawn afresh, uniformly within the ranges; the champion
   /// (the run's best ever) is kept by the run, not re-inserted. CMA-ES and MAP-Elites ignore it.
   int restart_stall = 0;               ///< generations without a rise before a GA restart (range [0, 1000000]; 0: never)
+  /// GA islands (docs/search.md, "GA islands"): the population is K independent GAs of P/K bodies
+  /// each (slots [k P/K, (k + 1) P/K) are island k), with no migration; with restart_stall each
+  /// island is its own line and restarts alone, so a line that creeps towards a walker keeps its
+  /// island while the others draw afresh. The GA only; 1 is the paper's single population.
+  int islands = 1;                     ///< independent sub-populations of the GA (range [1, 64]; P/K a multiple of 4)
   /// The certified champion (docs/search.md, "The certified champion"): when a stop rule ends the
   /// run, up to this many distinct bodies, the run's best ever and then the last generation's by
   /// fitness, each with at least 20 class steps, are certified by the gait analysis (pdw analyze

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "core/input_error.hpp"
 
 namespace pdw {
+
+using nlohmann::json;
 
 void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generation, int stall) {
   double best = -HUGE_VAL;
@@ -30,36 +33,24 @@ void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generat
   s.restart_next = stall > 0 && !s.reached_timer && generation - s.best_generation >= stall;
 }
 
-Population GaSearch::Ask(const Population& last, int generation, std::int64_t& next_id) {
-  if (generation > 0 && restart_.restart_next) {
-    restart_.line_start = generation;
-    ++restart_.restarts;
-    restart_.restart_next = false;
-    return FreshPopulation(config_, generation, next_id);
-  }
-  // NOTE: exactly the calls the run loop made before the seam existed, so a GA run's files are
-  // byte for byte those of earlier pdw (tests/evo/search_ga_test.cpp holds a run made before it).
-  return generation == 0 ? InitialPopulation(config_, next_id) : NextGeneration(last, config_, generation, next_id);
+namespace {
+
+// Island k's slots of a population of P bodies in K islands.
+Population Island(const Population& pop, int k, int islands) {
+  const std::size_t size = pop.size() / static_cast<std::size_t>(islands);
+  const auto first = pop.begin() + static_cast<std::ptrdiff_t>(size * static_cast<std::size_t>(k));
+  return Population(first, first + static_cast<std::ptrdiff_t>(size));
 }
 
-void GaSearch::Tell(const Population& evaluated, int generation) {
-  if (config_.evolution.restart_stall > 0) UpdateGaRestart(restart_, evaluated, generation, config_.evolution.restart_stall);
-}
-
-nlohmann::json GaSearch::SaveState() const {
-  if (config_.evolution.restart_stall == 0) return nullptr;
+json RestartToJson(const GaRestartState& s) {
   // NOTE: the best fitness as its 17 significant digits in JSON (nlohmann round-trips doubles),
   // so a resumed run decides its restarts on the same bits.
-  return {{"line_start", restart_.line_start},   {"restarts", restart_.restarts},
-          {"best", restart_.best},               {"best_generation", restart_.best_generation},
-          {"reached_timer", restart_.reached_timer}, {"restart_next", restart_.restart_next}};
+  return {{"line_start", s.line_start},       {"restarts", s.restarts},
+          {"best", s.best},                   {"best_generation", s.best_generation},
+          {"reached_timer", s.reached_timer}, {"restart_next", s.restart_next}};
 }
 
-void GaSearch::LoadState(const nlohmann::json& state, const std::string& source, const std::string& key) {
-  if (config_.evolution.restart_stall == 0) {
-    if (!state.is_null()) ThrowInputError(source, 0, key, "the ga without restarts keeps no state beyond its population");
-    return;
-  }
+GaRestartState RestartFromJson(const json& state, const std::string& source, const std::string& key) {
   const char* what = "must be the ga's restart state {line_start, restarts, best, best_generation, reached_timer, restart_next}";
   if (!state.is_object() || state.size() != 6) ThrowInputError(source, 0, key, what);
   GaRestartState s;
@@ -70,14 +61,91 @@ void GaSearch::LoadState(const nlohmann::json& state, const std::string& source,
     s.best_generation = state.at("best_generation").get<int>();
     s.reached_timer = state.at("reached_timer").get<bool>();
     s.restart_next = state.at("restart_next").get<bool>();
-  } catch (const nlohmann::json::exception&) {
+  } catch (const json::exception&) {
     ThrowInputError(source, 0, key, what);
   }
   if (s.line_start < 0 || s.restarts < 0 || s.restarts > s.line_start || s.best_generation < s.line_start ||
       !std::isfinite(s.best)) {
     ThrowInputError(source, 0, key, "the ga's restart state is not one a run could reach");
   }
-  restart_ = s;
+  return s;
+}
+
+}  // namespace
+
+Population GaSearch::Ask(const Population& last, int generation, std::int64_t& next_id) {
+  const int islands = config_.evolution.islands;
+  if (islands == 1) {
+    GaRestartState& line = lines_.front();
+    if (generation > 0 && line.restart_next) {
+      line.line_start = generation;
+      ++line.restarts;
+      line.restart_next = false;
+      return FreshPopulation(config_, generation, next_id);
+    }
+    // NOTE: exactly the calls the run loop made before the seam existed, so a GA run's files are
+    // byte for byte those of earlier pdw (tests/evo/search_ga_test.cpp holds a run made before it).
+    return generation == 0 ? InitialPopulation(config_, next_id) : NextGeneration(last, config_, generation, next_id);
+  }
+  // Island by island, in slot order, so ids stay generation g's [g P, (g + 1) P) in slot order.
+  Population next;
+  next.reserve(last.size());
+  for (int k = 0; k < islands; ++k) {
+    GaRestartState& line = lines_[static_cast<std::size_t>(k)];
+    Population part;
+    if (generation == 0) {
+      part = FreshPopulation(config_, 0, next_id, k);
+    } else if (line.restart_next) {
+      line.line_start = generation;
+      ++line.restarts;
+      line.restart_next = false;
+      part = FreshPopulation(config_, generation, next_id, k);
+    } else {
+      part = NextGeneration(Island(last, k, islands), config_, generation, next_id, k);
+    }
+    next.insert(next.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
+  }
+  return next;
+}
+
+void GaSearch::Tell(const Population& evaluated, int generation) {
+  const int stall = config_.evolution.restart_stall;
+  if (stall == 0) return;
+  const int islands = config_.evolution.islands;
+  if (islands == 1) {
+    UpdateGaRestart(lines_.front(), evaluated, generation, stall);
+    return;
+  }
+  for (int k = 0; k < islands; ++k) {
+    UpdateGaRestart(lines_[static_cast<std::size_t>(k)], Island(evaluated, k, islands), generation, stall);
+  }
+}
+
+nlohmann::json GaSearch::SaveState() const {
+  if (config_.evolution.restart_stall == 0) return nullptr;
+  if (config_.evolution.islands == 1) return RestartToJson(lines_.front());
+  json all = json::array();
+  for (const GaRestartState& s : lines_) all.push_back(RestartToJson(s));
+  return all;
+}
+
+void GaSearch::LoadState(const nlohmann::json& state, const std::string& source, const std::string& key) {
+  if (config_.evolution.restart_stall == 0) {
+    if (!state.is_null()) ThrowInputError(source, 0, key, "the ga without restarts keeps no state beyond its population");
+    return;
+  }
+  const auto islands = static_cast<std::size_t>(config_.evolution.islands);
+  if (islands == 1) {
+    lines_.front() = RestartFromJson(state, source, key);
+    return;
+  }
+  if (!state.is_array() || state.size() != islands) {
+    ThrowInputError(source, 0, key,
+                    "must be a list of " + std::to_string(islands) + " restart states, one per island (evolution.islands)");
+  }
+  std::vector<GaRestartState> lines;
+  for (std::size_t k = 0; k < islands; ++k) lines.push_back(RestartFromJson(state[k], source, key + "[" + std::to_string(k) + "]"));
+  lines_ = std::move(lines);
 }
 
 }  // namespace pdw

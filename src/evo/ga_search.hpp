@@ -8,6 +8,10 @@
 // current line (the generation it was last drawn afresh), that line's best fitness and when it last
 // rose by 1%: once N generations pass without such a rise, and no body of the line has lived to the
 // timer, the next generation is drawn afresh (FreshPopulation).
+//
+// With evolution.islands = K > 1 (docs/search.md, "GA islands") the population is K GAs side by
+// side, island k in slots [k P/K, (k + 1) P/K), each bred only from itself and, with restarts, each
+// its own line with its own memory: a restart draws that island afresh and leaves the others.
 
 #include "evo/search_algorithm.hpp"
 
@@ -34,21 +38,23 @@ void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generat
 class GaSearch final : public Search {
  public:
   /// `config` must outlive the object and have passed ValidateForGa.
-  explicit GaSearch(const Config& config) : config_(config) {}
+  explicit GaSearch(const Config& config) : config_(config), lines_(static_cast<std::size_t>(config.evolution.islands)) {}
   std::string_view name() const override { return "ga"; }
   Population Ask(const Population& last, int generation, std::int64_t& next_id) override;
   void Tell(const Population& evaluated, int generation) override;
   /// null without restarts (the GA's checkpoint then is exactly the paper GA's); the restart
-  /// memory otherwise.
+  /// memory otherwise: one object, or with islands an array of one per island.
   nlohmann::json SaveState() const override;
   void LoadState(const nlohmann::json& state, const std::string& source, const std::string& key) override;
 
-  /// The restart rule's memory (for tests and the evolve log).
-  const GaRestartState& restart_state() const { return restart_; }
+  /// The restart rule's memory of island 0, the whole population's without islands (for tests).
+  const GaRestartState& restart_state() const { return lines_.front(); }
+  /// Every island's, in island order.
+  const std::vector<GaRestartState>& lines() const { return lines_; }
 
  private:
   const Config& config_;
-  GaRestartState restart_;
+  std::vector<GaRestartState> lines_;  ///< one per island (evolution.islands)
 };
 
 }  // namespace pdw

@@ -32,8 +32,8 @@ struct Individual {
 using Population = std::vector<Individual>;
 
 /// The GA's own rules on a config, beyond core's Validate (which it runs first): P must be a
-/// multiple of 4, since P/2 parents are paired to make P/2 offspring. Throws InputError naming the
-/// file, line and key. Call it before any work (evo/evolution.cpp and pdw evolve do).
+/// multiple of 4, since P/2 parents are paired to make P/2 offspring, and with evolution.islands = K
+/// each island's P/K too. Throws InputError naming the file, line and key. Call it before any work (evo/evolution.cpp and pdw evolve do).
 void ValidateForGa(const Config& config);
 
 /// Generation 0: P genomes drawn uniformly within the ranges, ids from `next_id`.
@@ -41,12 +41,17 @@ Population InitialPopulation(const Config& config, std::int64_t& next_id);
 
 /// A GA restart at generation `generation` > 0 (evolution.restart_stall): P genomes drawn
 /// uniformly within the ranges from streams keyed by that generation, origin initial, no parents.
-Population FreshPopulation(const Config& config, int generation, std::int64_t& next_id);
+/// With evolution.islands = K > 1, `island`'s P/K genomes: the draws of population slots
+/// [island P/K, (island + 1) P/K), so islands drawn at the same generation differ.
+Population FreshPopulation(const Config& config, int generation, std::int64_t& next_id, int island = 0);
 
 /// The paper's step from an evaluated population to the next (unevaluated offspring):
 /// SUS picks P/2 parents, a shuffle pairs them, each pair makes two offspring by per-gene crossover
 /// and mutation, and the next population is the P/2 survivors followed by the P/2 offspring.
-/// `generation` is the number of the generation being made (it seeds its streams).
-Population NextGeneration(const Population& parents, const Config& config, int generation, std::int64_t& next_id);
+/// `generation` is the number of the generation being made (it seeds its streams). With islands,
+/// `parents` is one island and `island` its number, which keys its streams (island 0's are those
+/// of a run without islands).
+Population NextGeneration(const Population& parents, const Config& config, int generation, std::int64_t& next_id,
+                          int island = 0);
 
 }  // namespace pdw

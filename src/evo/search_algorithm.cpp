@@ -27,6 +27,13 @@ void ValidateRunLoop(const Config& config) {
                          " walkers kept for certification, but evolution.certify_top is 0 (nothing is certified); "
                          "set certify_top in [1, 1000] or certify_hall to 0");
   }
+  // NOTE: refused, as restart_stall is not: CMA-ES and MAP-Elites have no population to split, and
+  // a user who asked for islands would otherwise get one search and think it was K.
+  if (config.evolution.islands > 1 && config.evolution.algorithm != SearchAlgorithm::kGa) {
+    ThrowConfigError(config, "evolution.islands",
+                     std::to_string(config.evolution.islands) + " islands, but islands split the ga's population and "
+                         "evolution.algorithm is " + std::string(ToString(config.evolution.algorithm)) + "; set islands to 1");
+  }
 }
 
 }  // namespace
