@@ -48,6 +48,7 @@ add_executable(core_tests
   evo/ga_restart_test.cpp
   evo/ga_islands_test.cpp
   evo/evolution_hall_test.cpp
+  evo/evolution_stop_certified_test.cpp
   evo/search_cmaes_test.cpp
   evo/search_map_elites_test.cpp
   refine/launch_refinement_test.cpp

@@ -245,6 +245,13 @@ struct EvolutionDef {
   /// the checkpoint; certify_top's candidates are then the fittest ever, the hall (closest first)
   /// and the last generation's by fitness, and the first certified is the champion.
   int certify_hall = 0;                ///< walkers kept for certification (range [0, 1000]; 0: none, the last generation only)
+  /// Stop on a certified gait (docs/search.md, "Stopping on a certified gait"): after each
+  /// generation, its new body (not a survivor or duplicate) with at least 20 class steps whose life
+  /// repeats at period 1 or 2 within simulation.limit_cycle_tolerance, the closest to repeating, is
+  /// certified by the gait analysis; certified, it becomes the champion and the run stops
+  /// (stop_reason "certified"). Needs certify_top (the same analysis). One analysis a generation at
+  /// most, and none in a generation with no such body.
+  bool stop_certified = false;         ///< end the run at its first certified gait
   MapElitesDef map_elites;             ///< evolution.map_elites.*: the archive and its variation
   bool operator==(const EvolutionDef&) const = default;
 };

@@ -54,6 +54,17 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
         state.champion_generation = g;
       }
     }
+    // evolution.stop_certified: at most one analysis a generation, of its body closest to a cycle.
+    // NOTE: before the generation is written, as the final certification below is, so a kill while
+    // certifying redoes the generation and the analysis to the same bits.
+    bool certified_now = false;
+    if (e.stop_certified && hooks.certify) {
+      if (const Individual* c = StopCandidate(pop); c && hooks.certify(*c)) {
+        state.champion = *c;
+        state.champion_generation = g;
+        certified_now = true;
+      }
+    }
     const Individual* best = &pop[0];
     int most_steps = 0;
     for (const Individual& ind : pop) {
@@ -63,7 +74,9 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
     state.generation = g;
     state.population = std::move(pop);
     const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+    // NOTE: "generations" first, as the checkpoint's reader expects of a run's last generation.
     if (g + 1 >= e.generations) state.stop_reason = "generations";
+    else if (certified_now) state.stop_reason = "certified";
     else if (e.target_fitness > 0 && state.champion->result.fitness >= e.target_fitness) state.stop_reason = "target_fitness";
     else if (e.target_steps > 0 && most_steps >= e.target_steps) state.stop_reason = "target_steps";
     // NOTE: next_id counts every body any algorithm has asked for (ids are given in order from 0),
@@ -72,7 +85,9 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
     else if (e.max_evaluations > 0 && state.next_id >= e.max_evaluations) state.stop_reason = "max_evaluations";
     else if (search->Finished()) state.stop_reason = "converged";
     state.finished = !state.stop_reason.empty();
-    if (state.finished && e.certify_top > 0 && hooks.certify) {
+    // NOTE: a run stopped on a certified gait has its certified champion; every other stop, and a
+    // budget that ends with none found by stop_certified, certifies certify_top's candidates.
+    if (state.finished && !certified_now && e.certify_top > 0 && hooks.certify) {
       // NOTE: before the last generation is written, so the final checkpoint and champion.json
       // hold the certified champion, and a kill while certifying redoes the generation and the
       // certification to the same bits.
@@ -114,6 +129,24 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
       return out;
     }
   }
+}
+
+const Individual* StopCandidate(const Population& generation) {
+  const Individual* best = nullptr;
+  double best_error = 0.0;
+  for (const Individual& ind : generation) {
+    const LimitCycle& lc = ind.result.limit_cycle;
+    if (ind.reused || ind.result.gait.class_steps < kCertifiedMinClassSteps || !lc.periodic ||
+        (lc.period != 1 && lc.period != 2)) {
+      continue;
+    }
+    const double error = lc.return_error[static_cast<std::size_t>(lc.period - 1)];
+    if (!best || error < best_error || (error == best_error && ind.id < best->id)) {
+      best = &ind;
+      best_error = error;
+    }
+  }
+  return best;
 }
 
 double HallError(const Evaluation& result) {

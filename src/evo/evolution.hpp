@@ -59,6 +59,13 @@ std::vector<const Individual*> CertificationCandidates(const RunState& state, in
 /// A certified walker takes at least this many double steps of its class (docs/gaits.md).
 inline constexpr int kCertifiedMinClassSteps = 20;
 
+/// evolution.stop_certified's candidate in an evaluated generation: of its bodies that were
+/// simulated (not reused: a survivor or a duplicate was judged where it first appeared), with at
+/// least kCertifiedMinClassSteps class steps and a life that repeats at period 1 or 2
+/// (LimitCycle::periodic, within simulation.limit_cycle_tolerance), the one with the smallest
+/// return error at its period, the lowest id on a tie; null if none.
+const Individual* StopCandidate(const Population& generation);
+
 /// How far a life is from repeating, for the hall: the smaller of its section return errors at
 /// periods 1 and 2 (LimitCycle::return_error; dimensionless, >= 0), the periods a certificate
 /// accepts; +infinity when neither was measured (too few touchdowns of foot A).

@@ -396,7 +396,7 @@ RunDirectory RunDirectory::Resume(const std::string& dir, const Config& config, 
     state.finished = s.at("finished").get<bool>();
     state.stop_reason = s.at("stop_reason").get<std::string>();
     static const std::set<std::string> kReasons = {"",           "generations",     "target_fitness",
-                                                   "target_steps", "max_evaluations", "converged"};
+                                                   "target_steps", "max_evaluations", "converged", "certified"};
     // The budget is spent exactly when next_id reaches it; a run at its last generation stops for
     // "generations" first (evo/evolution.cpp's order of the stop rules).
     const bool budget_spent = e.max_evaluations > 0 && state.next_id >= e.max_evaluations;

@@ -27,6 +27,11 @@ void ValidateRunLoop(const Config& config) {
                          " walkers kept for certification, but evolution.certify_top is 0 (nothing is certified); "
                          "set certify_top in [1, 1000] or certify_hall to 0");
   }
+  if (config.evolution.stop_certified && config.evolution.certify_top == 0) {
+    ThrowConfigError(config, "evolution.stop_certified",
+                     "true, but evolution.certify_top is 0 (the certification is certify_top's); "
+                     "set certify_top in [1, 1000] or stop_certified to false");
+  }
   // NOTE: refused, as restart_stall is not: CMA-ES and MAP-Elites have no population to split, and
   // a user who asked for islands would otherwise get one search and think it was K.
   if (config.evolution.islands > 1 && config.evolution.algorithm != SearchAlgorithm::kGa) {

@@ -1,0 +1,186 @@
+// evolution.stop_certified (evo/evolution.hpp, StopCandidate): the candidate's rule on made-up
+// lives, and whole runs near the reference walker (every body walks): the run stops at the first
+// generation whose candidate is certified, with that body as its champion and no further
+// certification; a run that certifies none ends as before; the same files with 1 and 2 workers and
+// interrupted and resumed; the config refuses the option without certify_top.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <vector>
+
+#include "core/input_error.hpp"
+#include "evo/evolution.hpp"
+#include "evo/search_algorithm.hpp"
+#include "sim/sim_fixtures.hpp"
+#include "support/run_files.hpp"
+
+namespace fs = std::filesystem;
+
+namespace pdw {
+namespace {
+
+/// A made-up simulated life: `period` its cycle's (0: none), `error` its return error there.
+Individual Life(std::int64_t id, int class_steps, int period, double error, bool reused = false) {
+  Individual ind;
+  ind.id = id;
+  ind.reused = reused;
+  ind.evaluated = true;
+  ind.result.gait.class_steps = class_steps;
+  LimitCycle& lc = ind.result.limit_cycle;
+  lc.period = period;
+  lc.periodic = period > 0;
+  lc.return_error = {0.5, 0.5, 0.5};
+  if (period > 0) lc.return_error[static_cast<std::size_t>(period == 4 ? 2 : period - 1)] = error;
+  return ind;
+}
+
+TEST(StopCandidate, IsTheNewWalkerClosestToARepeatingLife) {
+  const Population pop = {Life(0, 30, 1, 0.001, /*reused=*/true),  // a survivor: judged where it first appeared
+                          Life(1, 19, 1, 0.0005),                    // too few class steps
+                          Life(2, 40, 4, 0.0001),                    // period 4: not a certificate's
+                          Life(3, 40, 0, 0.0),                       // no cycle
+                          Life(4, 25, 2, 0.008), Life(5, 20, 1, 0.004), Life(6, 22, 1, 0.004)};
+  const Individual* c = StopCandidate(pop);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->id, 5);  // 0.004 at period 1, tied with 6: the lower id
+  EXPECT_EQ(StopCandidate({Life(0, 30, 1, 0.001, true), Life(1, 19, 1, 0.0)}), nullptr);
+}
+
+Config NearTheReferenceWalker() {
+  Config c = testing_support::ReferenceConfig();
+  c.simulation.max_time = 18;  // room for 20 double steps of 0.75 s
+  c.genes[Index(Gene::v_ini)].evolve = true;
+  const Genome ref = testing_support::ReferenceGenome(c);
+  for (std::size_t i = 0; i < kGeneCount; ++i) {
+    GeneBounds& b = c.genes[i];
+    if (!b.evolve) continue;
+    const double v = ref[static_cast<Gene>(i)], w = 0.02 * std::max(std::abs(v), 0.1);
+    b.min = std::max(v - w, Info(static_cast<Gene>(i)).limit_lo);
+    b.max = std::min(v + w, Info(static_cast<Gene>(i)).limit_hi);
+  }
+  c.evolution.population = 8;
+  c.evolution.generations = 6;
+  c.evolution.certify_top = 3;
+  c.evolution.stop_certified = true;
+  return c;
+}
+
+fs::path Dir(const std::string& name) {
+  return testing_support::FreshDir(testing_support::ScratchRoot("pdw_evo_stop_certified_test"), name);
+}
+
+class RemoveScratch : public ::testing::Environment {
+  void TearDown() override { fs::remove_all(testing_support::ScratchRoot("pdw_evo_stop_certified_test")); }
+};
+[[maybe_unused]] ::testing::Environment* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
+
+EvolveOutcome RunTo(const Config& c, const fs::path& dir, int workers, const EvolveHooks& hooks, bool resume = false,
+                    int stop_after = -1) {
+  std::atomic<bool> stop{false};
+  ThreadBackend threads(workers);
+  EvolveHooks h = hooks;
+  h.on_generation = [&](const GenerationReport& r) {
+    if (r.generation == stop_after) stop = true;
+  };
+  return Evolve(c, {dir.string(), workers, resume}, threads, stop, h);
+}
+
+/// A stand-in certificate, a pure function of the body: generation 0's bodies (ids 0 to 7) are
+/// refused, any later one certified. It records whom it was asked.
+struct CertifyAfterGenerationZero {
+  std::vector<std::int64_t>* asked;
+  bool operator()(const Individual& ind) const {
+    asked->push_back(ind.id);
+    return ind.id >= 8;
+  }
+};
+
+TEST(StopCertified, StopsAtTheFirstCertifiedCandidateWhichBecomesTheChampion) {
+  const Config c = NearTheReferenceWalker();
+  std::vector<std::int64_t> asked;
+  EvolveHooks hooks;
+  hooks.certify = CertifyAfterGenerationZero{&asked};
+  const fs::path d = Dir("stop");
+  const EvolveOutcome r = RunTo(c, d, 2, hooks);
+  ASSERT_EQ(r.stop_reason, "certified");
+  // Generation 0's candidate is refused; the next generation with a candidate (a new walker on its
+  // cycle: most bodies here fall or stand) is the last analysed, and its candidate the champion.
+  ASSERT_EQ(asked.size(), 2u);
+  EXPECT_LT(asked[0], 8);
+  EXPECT_GE(asked[1], 8);
+  EXPECT_EQ(r.state.generation, asked[1] / 8);
+  ASSERT_TRUE(r.state.champion);
+  EXPECT_EQ(r.state.champion->id, asked[1]);
+  EXPECT_EQ(r.state.champion_generation, r.state.generation);
+  EXPECT_LT(r.state.generation, c.evolution.generations - 1) << "the run must stop early for this test to mean anything";
+  // The certified body is the generation's candidate, not merely its fittest.
+  EXPECT_EQ(StopCandidate(r.state.population)->id, asked[1]);
+  // Finished: a resume finds the run complete and reads its champion back.
+  std::vector<std::int64_t> again;
+  EvolveHooks h2;
+  h2.certify = CertifyAfterGenerationZero{&again};
+  const EvolveOutcome resumed = RunTo(c, d, 1, h2, true);
+  EXPECT_TRUE(resumed.already_finished);
+  EXPECT_EQ(resumed.stop_reason, "certified");
+  EXPECT_TRUE(again.empty());
+}
+
+TEST(StopCertified, ARunThatCertifiesNoneEndsAsBeforeWithTheFinalCertification) {
+  Config c = NearTheReferenceWalker();
+  std::vector<std::int64_t> asked;
+  EvolveHooks hooks;
+  hooks.certify = [&asked](const Individual& ind) {
+    asked.push_back(ind.id);
+    return false;
+  };
+  const EvolveOutcome r = RunTo(c, Dir("none"), 1, hooks);
+  EXPECT_EQ(r.stop_reason, "generations");
+  const std::vector<std::int64_t> on = asked;
+  // Off: only the final certification, of the same run (nothing was certified, so nothing changed).
+  c.evolution.stop_certified = false;
+  asked.clear();
+  EXPECT_EQ(RunTo(c, Dir("off"), 1, hooks).stop_reason, "generations");
+  const std::vector<std::int64_t> off = asked;
+  ASSERT_FALSE(off.empty());
+  ASSERT_GT(on.size(), off.size());
+  // On: at most one analysis a generation, in generation order, then the final certification's.
+  EXPECT_TRUE(std::equal(off.begin(), off.end(), on.end() - static_cast<std::ptrdiff_t>(off.size())));
+  for (std::size_t i = 1; i < on.size() - off.size(); ++i) EXPECT_LT(on[i - 1] / 8, on[i] / 8);
+}
+
+TEST(StopCertified, SameFilesWithOneAndTwoWorkersAndInterruptedAndResumed) {
+  const Config c = NearTheReferenceWalker();
+  std::vector<std::int64_t> a, b, s;
+  EvolveHooks ha, hb, hs;
+  ha.certify = CertifyAfterGenerationZero{&a};
+  hb.certify = CertifyAfterGenerationZero{&b};
+  hs.certify = CertifyAfterGenerationZero{&s};
+  const fs::path one = Dir("w1"), two = Dir("w2"), split = Dir("split");
+  EXPECT_EQ(RunTo(c, one, 1, ha).stop_reason, "certified");
+  RunTo(c, two, 2, hb);
+  testing_support::ExpectSameRun(one, two);
+  EXPECT_TRUE(RunTo(c, split, 2, hs, false, 0).interrupted);
+  EXPECT_EQ(RunTo(c, split, 1, hs, true).stop_reason, "certified");
+  testing_support::ExpectSameRun(one, split);
+}
+
+TEST(StopCertified, TheConfigRefusesItWithoutCertification) {
+  const Config lone = ParseConfig("evolution:\n  population: 8\n  stop_certified: true\n", "lone.yaml");
+  try {
+    ValidateForSearch(lone);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("lone.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("evolution.stop_certified"), std::string::npos) << m;
+    EXPECT_NE(m.find("certify_top"), std::string::npos) << m;
+  }
+  EXPECT_NO_THROW(ValidateForSearch(ParseConfig("evolution: {population: 8, certify_top: 2, stop_certified: true}\n", "ok.yaml")));
+  EXPECT_THROW(ParseConfig("evolution: {stop_certified: 3}\n", "bad.yaml"), InputError);
+}
+
+}  // namespace
+}  // namespace pdw
