@@ -17,9 +17,9 @@
 
 #include "core/input_error.hpp"
 #include "evo/evolution.hpp"
+#include "evo/evolve_fixtures.hpp"
 #include "evo/search_algorithm.hpp"
 #include "refine/champion_certification.hpp"
-#include "sim/sim_fixtures.hpp"
 #include "support/process.hpp"
 #include "support/run_files.hpp"
 #include "util/fnv1a.hpp"
@@ -97,18 +97,7 @@ TEST(CertificationCandidates, TheHallComesBetweenTheChampionAndTheLastGeneration
 /// The reference walker's body with its launch evolved (as champion_certification_test's launch
 /// search): a population of walkers of 20 double steps and fallers, over 5 generations.
 Config HallSearch(int certify_hall) {
-  Config c = testing_support::ReferenceConfig();
-  c.simulation.max_time = 18;  // room for 20 double steps of 0.75 s
-  for (Gene g : {Gene::v_ini, Gene::theta_ini}) c.genes[Index(g)].evolve = true;
-  const Genome ref = testing_support::ReferenceGenome(c);
-  for (std::size_t i = 0; i < kGeneCount; ++i) {
-    GeneBounds& b = c.genes[i];
-    if (!b.evolve) continue;
-    const double v = ref[static_cast<Gene>(i)], w = 0.02 * std::max(std::abs(v), 0.1);
-    b.min = std::max(v - w, Info(static_cast<Gene>(i)).limit_lo);
-    b.max = std::min(v + w, Info(static_cast<Gene>(i)).limit_hi);
-  }
-  c.evolution.population = 8;
+  Config c = testing_support::NearTheReferenceWalker({Gene::v_ini, Gene::theta_ini});
   c.evolution.generations = 5;
   c.evolution.certify_top = 5;  // the fittest and a hall of 4
   c.evolution.certify_hall = certify_hall;
@@ -133,13 +122,7 @@ struct RefuseTheFittest {
 
 EvolveOutcome RunTo(const Config& c, const fs::path& dir, int workers, const EvolveHooks& hooks, bool resume = false,
                     int stop_after = -1) {
-  std::atomic<bool> stop{false};
-  ThreadBackend threads(workers);
-  EvolveHooks h = hooks;
-  h.on_generation = [&](const GenerationReport& r) {
-    if (r.generation == stop_after) stop = true;
-  };
-  return Evolve(c, {dir.string(), workers, resume}, threads, stop, h);
+  return testing_support::EvolveOnThreads(c, dir, workers, hooks, resume, stop_after);
 }
 
 /// The run without certification (and no hall), once: its fittest body and its files.

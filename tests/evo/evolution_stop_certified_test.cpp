@@ -7,14 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <vector>
 
 #include "core/input_error.hpp"
 #include "evo/evolution.hpp"
 #include "evo/search_algorithm.hpp"
-#include "sim/sim_fixtures.hpp"
+#include "evo/evolve_fixtures.hpp"
 #include "support/run_files.hpp"
 
 namespace fs = std::filesystem;
@@ -50,18 +49,7 @@ TEST(StopCandidate, IsTheNewWalkerClosestToARepeatingLife) {
 }
 
 Config NearTheReferenceWalker() {
-  Config c = testing_support::ReferenceConfig();
-  c.simulation.max_time = 18;  // room for 20 double steps of 0.75 s
-  c.genes[Index(Gene::v_ini)].evolve = true;
-  const Genome ref = testing_support::ReferenceGenome(c);
-  for (std::size_t i = 0; i < kGeneCount; ++i) {
-    GeneBounds& b = c.genes[i];
-    if (!b.evolve) continue;
-    const double v = ref[static_cast<Gene>(i)], w = 0.02 * std::max(std::abs(v), 0.1);
-    b.min = std::max(v - w, Info(static_cast<Gene>(i)).limit_lo);
-    b.max = std::min(v + w, Info(static_cast<Gene>(i)).limit_hi);
-  }
-  c.evolution.population = 8;
+  Config c = testing_support::NearTheReferenceWalker({Gene::v_ini});
   c.evolution.generations = 6;
   c.evolution.certify_top = 3;
   c.evolution.stop_certified = true;
@@ -79,13 +67,7 @@ class RemoveScratch : public ::testing::Environment {
 
 EvolveOutcome RunTo(const Config& c, const fs::path& dir, int workers, const EvolveHooks& hooks, bool resume = false,
                     int stop_after = -1) {
-  std::atomic<bool> stop{false};
-  ThreadBackend threads(workers);
-  EvolveHooks h = hooks;
-  h.on_generation = [&](const GenerationReport& r) {
-    if (r.generation == stop_after) stop = true;
-  };
-  return Evolve(c, {dir.string(), workers, resume}, threads, stop, h);
+  return testing_support::EvolveOnThreads(c, dir, workers, hooks, resume, stop_after);
 }
 
 /// A stand-in certificate, a pure function of the body: generation 0's bodies (ids 0 to 7) are

@@ -1,0 +1,51 @@
+#pragma once
+// Whole evolutions for the run-loop tests (tests/evo/evolution_*_test.cpp), written once: a search
+// near the reference walker, where some bodies walk to the timer on a cycle within a few
+// generations of 8, and a run on threads that can be stopped after a given generation.
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <initializer_list>
+
+#include "core/config.hpp"
+#include "evo/evaluator.hpp"
+#include "evo/evolution.hpp"
+#include "sim/sim_fixtures.hpp"
+
+namespace pdw::testing_support {
+
+/// The reference walker's config with the genes it evolves, and `also_evolved`, confined to 2% of
+/// the reference genome's value (at least 0.002) around it, P = 8, and an 18 s timer (room for 20
+/// double steps of 0.75 s). Generations and the options under test are the caller's.
+inline Config NearTheReferenceWalker(std::initializer_list<Gene> also_evolved) {
+  Config c = ReferenceConfig();
+  c.simulation.max_time = 18;
+  for (Gene g : also_evolved) c.genes[Index(g)].evolve = true;
+  const Genome ref = ReferenceGenome(c);
+  for (std::size_t i = 0; i < kGeneCount; ++i) {
+    GeneBounds& b = c.genes[i];
+    if (!b.evolve) continue;
+    const double v = ref[static_cast<Gene>(i)], w = 0.02 * std::max(std::abs(v), 0.1);
+    b.min = std::max(v - w, Info(static_cast<Gene>(i)).limit_lo);
+    b.max = std::min(v + w, Info(static_cast<Gene>(i)).limit_hi);
+  }
+  c.evolution.population = 8;
+  return c;
+}
+
+/// Evolve on `workers` threads into `dir` (resuming if asked), stopped cleanly after generation
+/// `stop_after` (-1: never); `hooks.on_generation` is this function's.
+inline EvolveOutcome EvolveOnThreads(const Config& c, const std::filesystem::path& dir, int workers,
+                                     const EvolveHooks& hooks, bool resume = false, int stop_after = -1) {
+  std::atomic<bool> stop{false};
+  ThreadBackend threads(workers);
+  EvolveHooks h = hooks;
+  h.on_generation = [&](const GenerationReport& r) {
+    if (r.generation == stop_after) stop = true;
+  };
+  return Evolve(c, {dir.string(), workers, resume}, threads, stop, h);
+}
+
+}  // namespace pdw::testing_support
