@@ -250,7 +250,8 @@ struct EvolutionDef {
   /// repeats at period 1 or 2 within simulation.limit_cycle_tolerance, the closest to repeating, is
   /// certified by the gait analysis; certified, it becomes the champion and the run stops
   /// (stop_reason "certified"). Needs certify_top (the same analysis). One analysis a generation at
-  /// most, and none in a generation with no such body.
+  /// most, none in a generation with no such body, and none in one that another stop rule ends
+  /// (certify_top's final certification then runs as without the option).
   bool stop_certified = false;         ///< end the run at its first certified gait
   MapElitesDef map_elites;             ///< evolution.map_elites.*: the archive and its variation
   bool operator==(const EvolutionDef&) const = default;

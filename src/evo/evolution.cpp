@@ -34,6 +34,7 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
   if (state.generation >= 0) search->LoadState(state.search_state, options.out_dir + "/checkpoint.json", "state.algorithm_state");
   if (hooks.on_start) hooks.on_start();
   const EvolutionDef& e = config.evolution;
+  std::vector<Genome> refused;  // bodies stop_certified's analysis refused in this process
   while (true) {
     const int g = state.generation + 1;
     const auto gen_start = Clock::now();
@@ -54,17 +55,6 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
         state.champion_generation = g;
       }
     }
-    // evolution.stop_certified: at most one analysis a generation, of its body closest to a cycle.
-    // NOTE: before the generation is written, as the final certification below is, so a kill while
-    // certifying redoes the generation and the analysis to the same bits.
-    bool certified_now = false;
-    if (e.stop_certified && hooks.certify) {
-      if (const Individual* c = StopCandidate(pop); c && hooks.certify(*c)) {
-        state.champion = *c;
-        state.champion_generation = g;
-        certified_now = true;
-      }
-    }
     const Individual* best = &pop[0];
     int most_steps = 0;
     for (const Individual& ind : pop) {
@@ -74,9 +64,7 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
     state.generation = g;
     state.population = std::move(pop);
     const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
-    // NOTE: "generations" first, as the checkpoint's reader expects of a run's last generation.
     if (g + 1 >= e.generations) state.stop_reason = "generations";
-    else if (certified_now) state.stop_reason = "certified";
     else if (e.target_fitness > 0 && state.champion->result.fitness >= e.target_fitness) state.stop_reason = "target_fitness";
     else if (e.target_steps > 0 && most_steps >= e.target_steps) state.stop_reason = "target_steps";
     // NOTE: next_id counts every body any algorithm has asked for (ids are given in order from 0),
@@ -84,14 +72,36 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
     // back from its checkpoint.
     else if (e.max_evaluations > 0 && state.next_id >= e.max_evaluations) state.stop_reason = "max_evaluations";
     else if (search->Finished()) state.stop_reason = "converged";
+    // evolution.stop_certified: at most one analysis a generation, of its new body closest to a
+    // cycle, and only in a generation that no other rule ends: a run that ends anyway certifies
+    // certify_top's candidates below, exactly as without the option.
+    // NOTE: before the generation is written, as the final certification is, so a kill while
+    // certifying redoes the generation and the analysis to the same bits.
+    bool certified_now = false;
+    if (state.stop_reason.empty() && e.stop_certified && hooks.certify) {
+      if (const Individual* c = StopCandidate(state.population)) {
+        if (hooks.certify(*c)) {
+          state.champion = *c;
+          state.champion_generation = g;
+          state.stop_reason = "certified";
+          certified_now = true;
+        } else {
+          refused.push_back(c->genome);
+        }
+      }
+    }
     state.finished = !state.stop_reason.empty();
-    // NOTE: a run stopped on a certified gait has its certified champion; every other stop, and a
-    // budget that ends with none found by stop_certified, certifies certify_top's candidates.
+    // NOTE: a run stopped on a certified gait has its certified champion; every other stop
+    // certifies certify_top's candidates.
     if (state.finished && !certified_now && e.certify_top > 0 && hooks.certify) {
       // NOTE: before the last generation is written, so the final checkpoint and champion.json
       // hold the certified champion, and a kill while certifying redoes the generation and the
       // certification to the same bits.
       for (const Individual* c : CertificationCandidates(state, e.certify_top)) {
+        // NOTE: a body stop_certified refused is refused again (the analysis is a pure function of
+        // the genome and the config), so it is not analysed twice; after a resume the list is
+        // empty and the analysis is repeated, to the same answer.
+        if (std::find(refused.begin(), refused.end(), c->genome) != refused.end()) continue;
         if (!hooks.certify(*c)) continue;
         if (c->id != state.champion->id) {
           // A hall member keeps the generation it was born in (the checkpoint's champion_generation

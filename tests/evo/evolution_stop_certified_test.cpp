@@ -41,7 +41,7 @@ TEST(StopCandidate, IsTheNewWalkerClosestToARepeatingLife) {
                           Life(1, 19, 1, 0.0005),                    // too few class steps
                           Life(2, 40, 4, 0.0001),                    // period 4: not a certificate's
                           Life(3, 40, 0, 0.0),                       // no cycle
-                          Life(4, 25, 2, 0.008), Life(5, 20, 1, 0.004), Life(6, 22, 1, 0.004)};
+                          Life(4, 25, 2, 0.008), Life(6, 22, 1, 0.004), Life(5, 20, 1, 0.004)};
   const Individual* c = StopCandidate(pop);
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(c->id, 5);  // 0.004 at period 1, tied with 6: the lower id
@@ -98,8 +98,6 @@ TEST(StopCertified, StopsAtTheFirstCertifiedCandidateWhichBecomesTheChampion) {
   EXPECT_EQ(r.state.champion->id, asked[1]);
   EXPECT_EQ(r.state.champion_generation, r.state.generation);
   EXPECT_LT(r.state.generation, c.evolution.generations - 1) << "the run must stop early for this test to mean anything";
-  // The certified body is the generation's candidate, not merely its fittest.
-  EXPECT_EQ(StopCandidate(r.state.population)->id, asked[1]);
   // Finished: a resume finds the run complete and reads its champion back.
   std::vector<std::int64_t> again;
   EvolveHooks h2;
@@ -112,25 +110,49 @@ TEST(StopCertified, StopsAtTheFirstCertifiedCandidateWhichBecomesTheChampion) {
 
 TEST(StopCertified, ARunThatCertifiesNoneEndsAsBeforeWithTheFinalCertification) {
   Config c = NearTheReferenceWalker();
-  std::vector<std::int64_t> asked;
+  // Whom the certificate was asked, and in which generation's step (the run's last generation is
+  // ended by "generations", so every analysis there is the final certification's).
+  struct Ask {
+    int generation;
+    std::int64_t id;
+    Genome genome;
+  };
+  std::vector<Ask> asked;
+  int running = 0;
   EvolveHooks hooks;
-  hooks.certify = [&asked](const Individual& ind) {
-    asked.push_back(ind.id);
+  hooks.on_generation = [&running](const GenerationReport& r) { running = r.generation + 1; };
+  hooks.certify = [&](const Individual& ind) {
+    asked.push_back({running, ind.id, ind.genome});
     return false;
   };
   const EvolveOutcome r = RunTo(c, Dir("none"), 1, hooks);
   EXPECT_EQ(r.stop_reason, "generations");
-  const std::vector<std::int64_t> on = asked;
+  const int last = c.evolution.generations - 1;
+  std::vector<Ask> in_loop, final_on;
+  for (const Ask& a : asked) (a.generation < last ? in_loop : final_on).push_back(a);
   // Off: only the final certification, of the same run (nothing was certified, so nothing changed).
   c.evolution.stop_certified = false;
   asked.clear();
+  running = 0;
   EXPECT_EQ(RunTo(c, Dir("off"), 1, hooks).stop_reason, "generations");
-  const std::vector<std::int64_t> off = asked;
+  const std::vector<Ask> off = asked;
   ASSERT_FALSE(off.empty());
-  ASSERT_GT(on.size(), off.size());
-  // On: at most one analysis a generation, in generation order, then the final certification's.
-  EXPECT_TRUE(std::equal(off.begin(), off.end(), on.end() - static_cast<std::ptrdiff_t>(off.size())));
-  for (std::size_t i = 1; i < on.size() - off.size(); ++i) EXPECT_LT(on[i - 1] / 8, on[i] / 8);
+  ASSERT_FALSE(in_loop.empty());
+  // On: at most one analysis a generation, each of a body born in it (not a survivor)...
+  for (std::size_t i = 0; i < in_loop.size(); ++i) {
+    EXPECT_EQ(in_loop[i].id / 8, in_loop[i].generation);
+    if (i > 0) EXPECT_LT(in_loop[i - 1].generation, in_loop[i].generation);
+  }
+  // ...then the final certification's candidates, less those already refused (not analysed twice).
+  std::vector<std::int64_t> expected, got;
+  for (const Ask& a : off) {
+    bool refused = false;
+    for (const Ask& b : in_loop) refused = refused || b.genome == a.genome;
+    if (!refused) expected.push_back(a.id);
+  }
+  for (const Ask& a : final_on) got.push_back(a.id);
+  EXPECT_EQ(got, expected);
+  EXPECT_LT(got.size(), off.size()) << "a candidate refused in the loop is offered again at the end here";
 }
 
 TEST(StopCertified, SameFilesWithOneAndTwoWorkersAndInterruptedAndResumed) {

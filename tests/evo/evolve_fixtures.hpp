@@ -36,13 +36,14 @@ inline Config NearTheReferenceWalker(std::initializer_list<Gene> also_evolved) {
 }
 
 /// Evolve on `workers` threads into `dir` (resuming if asked), stopped cleanly after generation
-/// `stop_after` (-1: never); `hooks.on_generation` is this function's.
+/// `stop_after` (-1: never); `hooks.on_generation`, if any, is called first.
 inline EvolveOutcome EvolveOnThreads(const Config& c, const std::filesystem::path& dir, int workers,
                                      const EvolveHooks& hooks, bool resume = false, int stop_after = -1) {
   std::atomic<bool> stop{false};
   ThreadBackend threads(workers);
   EvolveHooks h = hooks;
   h.on_generation = [&](const GenerationReport& r) {
+    if (hooks.on_generation) hooks.on_generation(r);
     if (r.generation == stop_after) stop = true;
   };
   return Evolve(c, {dir.string(), workers, resume}, threads, stop, h);

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "core/input_error.hpp"
 #include "evo/evolution.hpp"
 #include "evo/ga_search.hpp"
@@ -80,12 +82,12 @@ TEST(GaIslands, EachIslandBreedsOnlyFromItselfWithItsOwnStreams) {
       }
     }
   }
-  // The two islands' offspring differ even where their parents are alike: island 1 does not replay
-  // island 0's streams on other parents.
+  // Every parent the same body: selection and pairing then choose nothing, and the islands'
+  // offspring can differ only by their variation streams, which must be keyed by the island.
   Population same = last;
-  for (std::size_t i = 0; i < 8; ++i) {
-    same[8 + i].genome = same[i].genome;
-    same[8 + i].result = same[i].result;
+  for (Individual& ind : same) {
+    ind.genome = last[0].genome;
+    ind.result = last[0].result;
   }
   std::int64_t id0 = 0, id1 = 0;
   const Population from0 = NextGeneration(Slots(same, 0, 8), c, 1, id0, 0);
@@ -143,6 +145,13 @@ TEST(GaIslands, SameFilesWithOneAndTwoWorkersAndResumed) {
     });
   };
   EXPECT_EQ(run(one, 1, false, -1).stop_reason, "generations");
+  // The run must restart an island for the resume below to carry per-island memory that matters.
+  const nlohmann::json lines =
+      nlohmann::json::parse(testing_support::ReadFile(one / "checkpoint.json"))["state"]["algorithm_state"]["ga"];
+  ASSERT_TRUE(lines.is_array());
+  int restarts = 0;
+  for (const nlohmann::json& l : lines) restarts += l.at("restarts").get<int>();
+  EXPECT_GE(restarts, 1);
   run(two, 2, false, -1);
   testing_support::ExpectSameRun(one, two);
   EXPECT_TRUE(run(split, 2, false, 4).interrupted);
