@@ -141,7 +141,9 @@ TEST(StopCertified, ARunThatCertifiesNoneEndsAsBeforeWithTheFinalCertification) 
   // On: at most one analysis a generation, each of a body born in it (not a survivor)...
   for (std::size_t i = 0; i < in_loop.size(); ++i) {
     EXPECT_EQ(in_loop[i].id / 8, in_loop[i].generation);
-    if (i > 0) EXPECT_LT(in_loop[i - 1].generation, in_loop[i].generation);
+    if (i > 0) {
+      EXPECT_LT(in_loop[i - 1].generation, in_loop[i].generation);
+    }
   }
   // ...then the final certification's candidates, less those already refused (not analysed twice).
   std::vector<std::int64_t> expected, got;

@@ -16,10 +16,11 @@
 
 namespace pdw::testing_support {
 
-/// The reference walker's config with the genes it evolves, and `also_evolved`, confined to 2% of
-/// the reference genome's value (at least 0.002) around it, P = 8, and an 18 s timer (room for 20
-/// double steps of 0.75 s). Generations and the options under test are the caller's.
-inline Config NearTheReferenceWalker(std::initializer_list<Gene> also_evolved) {
+/// The reference walker's config with the genes it evolves, and `also_evolved`, confined to
+/// `width` of the reference genome's value (at least width x 0.1) around it, P = 8, and an 18 s
+/// timer (room for 20 double steps of 0.75 s). Generations and the options under test are the
+/// caller's.
+inline Config NearTheReferenceWalker(std::initializer_list<Gene> also_evolved, double width = 0.02) {
   Config c = ReferenceConfig();
   c.simulation.max_time = 18;
   for (Gene g : also_evolved) c.genes[Index(g)].evolve = true;
@@ -27,7 +28,7 @@ inline Config NearTheReferenceWalker(std::initializer_list<Gene> also_evolved) {
   for (std::size_t i = 0; i < kGeneCount; ++i) {
     GeneBounds& b = c.genes[i];
     if (!b.evolve) continue;
-    const double v = ref[static_cast<Gene>(i)], w = 0.02 * std::max(std::abs(v), 0.1);
+    const double v = ref[static_cast<Gene>(i)], w = width * std::max(std::abs(v), 0.1);
     b.min = std::max(v - w, Info(static_cast<Gene>(i)).limit_lo);
     b.max = std::min(v + w, Info(static_cast<Gene>(i)).limit_hi);
   }

@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "evo/evolution.hpp"
+#include "evo/evolve_fixtures.hpp"
 #include "sim/evaluate.hpp"
 #include "sim/sim_fixtures.hpp"
 #include "support/run_files.hpp"
@@ -70,22 +71,8 @@ TEST(CertificationCandidates, TheChampionThenTheLastGenerationByFitnessDistinctA
 
 /// The reference walker's body with its launch evolved: a population of walkers and fallers.
 Config LaunchSearch(int certify_top) {
-  Config c = ReferenceConfig();
-  c.simulation.max_time = 18;  // room for 20 double steps of 0.75 s
-  for (Gene g : {Gene::v_ini, Gene::theta_ini}) {
-    GeneBounds& b = c.genes[Index(g)];
-    b.evolve = true;
-  }
-  const Genome ref = ReferenceGenome(c);
-  for (std::size_t i = 0; i < kGeneCount; ++i) {
-    GeneBounds& b = c.genes[i];
-    if (!b.evolve) continue;
-    // Every gene near the reference walker's value, so most bodies walk.
-    const double v = ref[static_cast<Gene>(i)], w = 0.01 * std::max(std::abs(v), 0.1);
-    b.min = std::max(v - w, Info(static_cast<Gene>(i)).limit_lo);
-    b.max = std::min(v + w, Info(static_cast<Gene>(i)).limit_hi);
-  }
-  c.evolution.population = 8;
+  // Every gene within 1% of the reference walker's value, so most bodies walk.
+  Config c = testing_support::NearTheReferenceWalker({Gene::v_ini, Gene::theta_ini}, 0.01);
   c.evolution.generations = 2;
   c.evolution.certify_top = certify_top;
   return c;
