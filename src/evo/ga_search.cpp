@@ -74,22 +74,14 @@ GaRestartState RestartFromJson(const json& state, const std::string& source, con
 }  // namespace
 
 Population GaSearch::Ask(const Population& last, int generation, std::int64_t& next_id) {
-  const int islands = config_.evolution.islands;
-  if (islands == 1) {
-    GaRestartState& line = lines_.front();
-    if (generation > 0 && line.restart_next) {
-      line.line_start = generation;
-      ++line.restarts;
-      line.restart_next = false;
-      return FreshPopulation(config_, generation, next_id);
-    }
-    // NOTE: exactly the calls the run loop made before the seam existed, so a GA run's files are
-    // byte for byte those of earlier pdw (tests/evo/search_ga_test.cpp holds a run made before it).
-    return generation == 0 ? InitialPopulation(config_, next_id) : NextGeneration(last, config_, generation, next_id);
-  }
   // Island by island, in slot order, so ids stay generation g's [g P, (g + 1) P) in slot order.
+  // NOTE: with one island these are exactly the calls the run loop made before the seam existed
+  // (FreshPopulation of generation 0 is InitialPopulation, island 0 draws the streams of a run
+  // without islands), so a GA run's files are byte for byte those of earlier pdw
+  // (tests/evo/search_ga_test.cpp holds a run made before it).
+  const int islands = config_.evolution.islands;
   Population next;
-  next.reserve(last.size());
+  next.reserve(static_cast<std::size_t>(config_.evolution.population));
   for (int k = 0; k < islands; ++k) {
     GaRestartState& line = lines_[static_cast<std::size_t>(k)];
     Population part;
@@ -112,10 +104,6 @@ void GaSearch::Tell(const Population& evaluated, int generation) {
   const int stall = config_.evolution.restart_stall;
   if (stall == 0) return;
   const int islands = config_.evolution.islands;
-  if (islands == 1) {
-    UpdateGaRestart(lines_.front(), evaluated, generation, stall);
-    return;
-  }
   for (int k = 0; k < islands; ++k) {
     UpdateGaRestart(lines_[static_cast<std::size_t>(k)], Island(evaluated, k, islands), generation, stall);
   }
