@@ -61,6 +61,7 @@ add_library(pdw_evo
   evo/search_algorithm.cpp
   evo/ga_search.cpp
   evo/cmaes_search.cpp
+  evo/portfolio_search.cpp
   evo/refine_batch.cpp
 )
 add_library(pdw::evo ALIAS pdw_evo)

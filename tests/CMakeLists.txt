@@ -50,6 +50,7 @@ add_executable(core_tests
   evo/evolution_hall_test.cpp
   evo/evolution_stop_certified_test.cpp
   evo/search_cmaes_test.cpp
+  evo/search_portfolio_test.cpp
   evo/search_map_elites_test.cpp
   refine/launch_refinement_test.cpp
   refine/champion_certification_test.cpp

@@ -75,9 +75,13 @@ int RunEvolution(const EvolveArgs& args, EvaluationBackend& backend) {
   hooks.on_generation = [terminal](const GenerationReport& g) { PrintProgress(g, terminal); };
   hooks.on_start = [&] {
     // The GA's generation size is P; CMA-ES's is its lambda, which its restarts change.
-    const std::string size = config.evolution.algorithm == SearchAlgorithm::kGa
-                                 ? "P=" + std::to_string(config.evolution.population)
-                                 : std::string(ToString(config.evolution.algorithm));
+    const EvolutionDef& e = config.evolution;
+    std::string size = std::string(ToString(e.algorithm));
+    if (e.algorithm == SearchAlgorithm::kGa) size = "P=" + std::to_string(e.population);
+    if (e.algorithm == SearchAlgorithm::kPortfolio) {
+      size += " (cmaes for " + std::to_string(e.portfolio_cmaes_bodies) + " bodies, then ga P=" +
+              std::to_string(e.population) + ")";
+    }
     std::fprintf(stderr, "pdw evolve: %s -> %s, %s, G=%d, seed %llu, %s%s\n", args.config.c_str(),
                  o.out_dir.c_str(), size.c_str(), config.evolution.generations,
                  static_cast<unsigned long long>(config.evolution.seed), backend.Describe().c_str(),

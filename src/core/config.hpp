@@ -43,6 +43,7 @@ enum class SearchAlgorithm {
   kGa,     ///< "ga": the paper's genetic algorithm (evo/population.hpp, evo/ga_search.hpp)
   kCmaes,  ///< "cmaes": CMA-ES in the genes' normalised space (evo/cmaes.hpp, evo/cmaes_search.hpp)
   kMapElites,  ///< "map_elites": a grid archive over gait descriptors (evo/map_elites.hpp, evo/map_elites_search.hpp)
+  kPortfolio,  ///< "portfolio": CMA-ES for its first bodies, then the GA (evo/portfolio_search.hpp)
 };
 
 /// What CMA-ES does when a run meets a stop rule (docs/search.md).
@@ -58,7 +59,9 @@ constexpr std::array<std::string_view, 5> EnumNames(FitnessFunction) {
   return {"walking", "running", "cycle", "certified_steps", "staged"};
 }
 constexpr std::array<std::string_view, 3> EnumNames(MutationScale) { return {"value", "range", "mixed"}; }
-constexpr std::array<std::string_view, 3> EnumNames(SearchAlgorithm) { return {"ga", "cmaes", "map_elites"}; }
+constexpr std::array<std::string_view, 4> EnumNames(SearchAlgorithm) {
+  return {"ga", "cmaes", "map_elites", "portfolio"};
+}
 constexpr std::array<std::string_view, 3> EnumNames(CmaesRestarts) { return {"none", "ipop", "bipop"}; }
 
 /// How evaluation.noise makes one fitness of a body's K noisy lives.
@@ -193,7 +196,7 @@ struct MapElitesDef {
 
 /// The search of Section IV, Table II.
 struct EvolutionDef {
-  SearchAlgorithm algorithm = SearchAlgorithm::kGa;  ///< ga | cmaes | map_elites
+  SearchAlgorithm algorithm = SearchAlgorithm::kGa;  ///< ga | cmaes | map_elites | portfolio
   int population = 256;                ///< P (range [4, 100000]; the GA also needs a multiple of 4; CMA-ES ignores it)
   int generations = 100;               ///< G (range [1, 1000000])
   double crossover_rate = 0.7;         ///< p_c, per gene (range [0, 1])
@@ -217,6 +220,10 @@ struct EvolutionDef {
   double cmaes_tol_fun = 1e-12;        ///< a run stops when its recent fitness spans less (range [0, 1e+300])
   double cmaes_tol_x = 1e-12;          ///< a run stops when its steps are below this times sigma0 (range [0, 1])
   int cmaes_max_iter = 0;              ///< a run stops after this many generations (range [0, 1000000]; 0: 100 + 50 (n + 3)^2 / sqrt(lambda))
+  /// The portfolio (docs/search.md, "The portfolio: CMA-ES, then the GA"): CMA-ES with the cmaes_
+  /// keys until this many bodies were judged (or its restarts are spent), then the GA with the GA's
+  /// keys (population, restarts) for the rest of the budget, its generations counted from its start.
+  int portfolio_cmaes_bodies = 4096;   ///< bodies CMA-ES judges before the GA takes over (range [1, 1000000000])
   /// Launch refinement (docs/search.md, "Refining the launch"): a body that fell after touching
   /// down with foot A at least twice gets its launch genes (r_ini, p_ini, theta_ini, v_ini, omega_ini,
   /// those that evolve) optimised by BOBYQA (NLopt) to lower the return error of its first strides;

@@ -112,6 +112,7 @@ void VisitConfigFields(Config& c, Visitor& v) {
   v.Number("cmaes_tol_fun", c.evolution.cmaes_tol_fun, {0.0, 1e300}, "");
   v.Number("cmaes_tol_x", c.evolution.cmaes_tol_x, {0.0, 1.0}, "");
   v.Integer("cmaes_max_iter", c.evolution.cmaes_max_iter, 0, 1000000);
+  v.Integer("portfolio_cmaes_bodies", c.evolution.portfolio_cmaes_bodies, 1, 1000000000);
   v.Bool("refine_launch", c.evolution.refine_launch);
   v.Integer("refine_evaluations", c.evolution.refine_evaluations, 4, 10000);
   v.Integer("restart_stall", c.evolution.restart_stall, 0, 1000000);

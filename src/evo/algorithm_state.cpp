@@ -10,6 +10,7 @@
 #include "evo/cmaes_search.hpp"
 #include "evo/ga_search.hpp"
 #include "evo/map_elites.hpp"
+#include "evo/portfolio_search.hpp"
 #include "evo/run_directory.hpp"
 #include "evo/run_format.hpp"
 
@@ -74,31 +75,41 @@ json CmaesSave(const RunState& state) {
   return {{"population", pop}, {"cmaes", state.search_state}};
 }
 
+// Reads a generation of run-on ids (ids [next_id - n, next_id), in order, as CMA-ES's and the
+// portfolio's generations of changing size hold); with `samples`, every one a CMA-ES sample whose
+// parent2 is its index.
+void ReadRunOnGeneration(const json& pop, const Config& config, const std::string& source, const std::string& key,
+                         bool samples, RunState& state) {
+  if (pop.empty() || static_cast<std::int64_t>(pop.size()) > state.next_id || pop.size() > 100000) {
+    ThrowInputError(source, 0, key, std::to_string(pop.size()) + " individuals; a generation has 2 to 100000");
+  }
+  const std::int64_t first = state.next_id - static_cast<std::int64_t>(pop.size());
+  state.population.clear();
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    Individual ind = IndividualFromJson(pop[i], config, state.next_id, source, k);
+    if (ind.id != first + static_cast<std::int64_t>(i)) {
+      ThrowInputError(source, 0, k + ".id",
+                      std::to_string(ind.id) + " is not this generation's id " + std::to_string(first + std::int64_t(i)));
+    }
+    if (samples && (ind.origin != Origin::kSample || ind.parent2 != static_cast<std::int64_t>(i))) {
+      ThrowInputError(source, 0, k + ".origin", "a CMA-ES individual is a sample whose parent2 is its index");
+    }
+    if (!samples && ind.origin == Origin::kSample) {
+      ThrowInputError(source, 0, k + ".origin", "a GA individual is initial, survivor or offspring, not a sample");
+    }
+    state.population.push_back(std::move(ind));
+  }
+}
+
 void CmaesLoad(const json& j, const Config& config, const std::string& source, RunState& state) {
   const std::string key = "state.algorithm_state";
   if (!j.is_object() || j.size() != 2 || !j.contains("population") || !j.at("population").is_array() ||
       !j.contains("cmaes")) {
     ThrowInputError(source, 0, key, "must be {\"population\": [...], \"cmaes\": {...}} for cmaes");
   }
-  const json& pop = j.at("population");
-  if (pop.empty() || static_cast<std::int64_t>(pop.size()) > state.next_id || pop.size() > 100000) {
-    ThrowInputError(source, 0, key + ".population", std::to_string(pop.size()) + " individuals; a generation has 2 to 100000");
-  }
   // The last generation's ids are the last ones given: [next_id - lambda, next_id), in order.
-  const std::int64_t first = state.next_id - static_cast<std::int64_t>(pop.size());
-  state.population.clear();
-  for (std::size_t i = 0; i < pop.size(); ++i) {
-    const std::string k = key + ".population[" + std::to_string(i) + "]";
-    Individual ind = IndividualFromJson(pop[i], config, state.next_id, source, k);
-    if (ind.id != first + static_cast<std::int64_t>(i)) {
-      ThrowInputError(source, 0, k + ".id",
-                      std::to_string(ind.id) + " is not this generation's id " + std::to_string(first + std::int64_t(i)));
-    }
-    if (ind.origin != Origin::kSample || ind.parent2 != static_cast<std::int64_t>(i)) {
-      ThrowInputError(source, 0, k + ".origin", "a CMA-ES individual is a sample whose parent2 is its index");
-    }
-    state.population.push_back(std::move(ind));
-  }
+  ReadRunOnGeneration(j.at("population"), config, source, key + ".population", true, state);
   // Read through the algorithm itself, so that every check it makes on its state is made here,
   // before the run is touched.
   CmaesSearch check(config);
@@ -147,8 +158,43 @@ void MapElitesLoad(const json& j, const Config& config, const std::string& sourc
 
 constexpr AlgorithmCodec kMapElites{"map_elites", 1, true, MapElitesSave, MapElitesLoad};
 
+// ---- the portfolio: the last evaluated generation, and CMA-ES's state or, after the hand-over, the GA's ----
+
+json PortfolioSave(const RunState& state) {
+  json pop = json::array();
+  for (const Individual& ind : state.population) pop.push_back(IndividualToJson(ind));
+  return {{"population", pop}, {"portfolio", state.search_state}};
+}
+
+void PortfolioLoad(const json& j, const Config& config, const std::string& source, RunState& state) {
+  const std::string key = "state.algorithm_state";
+  if (!j.is_object() || j.size() != 2 || !j.contains("population") || !j.at("population").is_array() ||
+      !j.contains("portfolio")) {
+    ThrowInputError(source, 0, key, "must be {\"population\": [...], \"portfolio\": {...}} for the portfolio");
+  }
+  // Read through the algorithm itself first: its state says which part made the last generation.
+  PortfolioSearch check(config);
+  check.LoadState(j.at("portfolio"), source, key + ".portfolio");
+  const std::optional<int> ga_start = check.ga_start();
+  if (ga_start && *ga_start > state.generation) {
+    ThrowInputError(source, 0, key + ".portfolio.ga_start",
+                    std::to_string(*ga_start) + " is after the checkpoint's generation " + std::to_string(state.generation));
+  }
+  const json& pop = j.at("population");
+  const auto p = static_cast<std::size_t>(config.evolution.population);
+  if (ga_start && pop.size() != p) {
+    ThrowInputError(source, 0, key + ".population",
+                    std::to_string(pop.size()) + " individuals; the GA's population is " + std::to_string(p));
+  }
+  // Both parts give ids in order from where the other left off: the last generation's are the last ones given.
+  ReadRunOnGeneration(pop, config, source, key + ".population", !ga_start, state);
+  state.search_state = j.at("portfolio");
+}
+
+constexpr AlgorithmCodec kPortfolio{"portfolio", 1, false, PortfolioSave, PortfolioLoad};
+
 // The algorithms this pdw can resume. NOTE: a new algorithm adds one line here.
-constexpr std::array<const AlgorithmCodec*, 3> kAlgorithms = {&kGa, &kCmaes, &kMapElites};
+constexpr std::array<const AlgorithmCodec*, 4> kAlgorithms = {&kGa, &kCmaes, &kMapElites, &kPortfolio};
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include "evo/cmaes_search.hpp"
 #include "evo/ga_search.hpp"
 #include "evo/map_elites_search.hpp"
+#include "evo/portfolio_search.hpp"
 
 namespace pdw {
 
@@ -11,6 +12,7 @@ std::unique_ptr<Search> MakeSearch(const Config& config) {
     case SearchAlgorithm::kGa: return std::make_unique<GaSearch>(config);
     case SearchAlgorithm::kCmaes: return std::make_unique<CmaesSearch>(config);
     case SearchAlgorithm::kMapElites: return std::make_unique<MapElitesSearch>(config);
+    case SearchAlgorithm::kPortfolio: return std::make_unique<PortfolioSearch>(config);
   }
   return nullptr;  // not reached: Validate refuses an unnamed algorithm
 }
@@ -48,6 +50,7 @@ void ValidateForSearch(const Config& config) {
     case SearchAlgorithm::kGa: ValidateForGa(config); break;
     case SearchAlgorithm::kCmaes: ValidateForCmaes(config); break;
     case SearchAlgorithm::kMapElites: ValidateForMapElites(config); break;
+    case SearchAlgorithm::kPortfolio: ValidateForPortfolio(config); break;
     default: Validate(config);  // names the unnamed value
   }
   ValidateRunLoop(config);

@@ -73,7 +73,7 @@ class Search {
 std::unique_ptr<Search> MakeSearch(const Config& config);
 
 /// The rules of the config's algorithm on top of core's Validate (which runs first):
-/// ValidateForGa or ValidateForCmaes. Throws InputError naming the file, line and key.
+/// ValidateForGa, ValidateForCmaes, ValidateForMapElites or ValidateForPortfolio. Throws InputError naming the file, line and key.
 void ValidateForSearch(const Config& config);
 
 }  // namespace pdw

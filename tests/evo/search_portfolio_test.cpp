@@ -1,0 +1,290 @@
+// The portfolio (evo/portfolio_search.hpp): CMA-ES until its share of bodies is judged or its
+// restarts are spent, then the GA. Each part is its own algorithm's run of the seed (CMA-ES keyed by
+// the run's generations, the GA by its own from the hand-over); through pdw evolve the run gives the
+// same files for 1 and 2 workers, stopped and resumed on either side of the hand-over, and after
+// kill -9; a forged checkpoint and a config the portfolio cannot run are refused by name.
+
+#include "evo/portfolio_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "core/input_error.hpp"
+#include "evo/evolution.hpp"
+#include "evo/run_format.hpp"
+#include "support/process.hpp"
+#include "support/run_files.hpp"
+#include "util/fnv1a.hpp"
+
+namespace fs = std::filesystem;
+
+namespace pdw {
+namespace {
+
+// A tiny portfolio run. NOTE: CMA-ES's generations 0-2 are lambda 4 (12 bodies, the share), so
+// the GA takes over at generation 3 and runs its generations 0-4 of 8 bodies, with restarts
+// (restart_stall 2) so that its state in the checkpoint is not null.
+constexpr const char* kRun =
+    "world: {slope_deg: 10}\n"
+    "simulation: {max_time: 1}\n"
+    "evolution: {algorithm: portfolio, population: 8, generations: 8, seed: 3, cmaes_population: 4,\n"
+    "            portfolio_cmaes_bodies: 12, restart_stall: 2}\n";
+constexpr int kHandOver = 3;
+
+fs::path Root() { return testing_support::ScratchRoot("pdw_search_portfolio_test"); }
+fs::path FreshDir(const std::string& name) { return testing_support::FreshDir(Root(), name); }
+std::string Read(const fs::path& p) { return testing_support::ReadFile(p); }
+
+const fs::path& ConfigFile() {
+  static const fs::path p = [] {
+    fs::create_directories(Root() / "configs");
+    const fs::path f = Root() / "configs" / "portfolio.yaml";
+    std::ofstream(f) << kRun;
+    return f;
+  }();
+  return p;
+}
+
+Config PortfolioConfig() { return LoadConfig(ConfigFile().string()); }
+
+/// A made-up fitness, no ODE: positive (the GA's SUS needs it) and highest where the genes sit 30%
+/// into their ranges, so both parts have something to climb.
+void FakeEvaluate(Population& pop, const Config& c) {
+  for (Individual& ind : pop) {
+    double f = 10.0;
+    for (std::size_t i = 0; i < kGeneCount; ++i) {
+      const GeneBounds& b = c.genes[i];
+      if (b.evolve && b.max > b.min) f -= std::pow((ind.genome.values[i] - b.min) / (b.max - b.min) - 0.3, 2);
+    }
+    ind.result.fitness = f;
+    ind.result.death = DeathReason::kTorsoContact;
+    ind.evaluated = true;
+  }
+}
+
+TEST(SearchPortfolio, IsCmaesUntilItsShareThenTheGasOwnRunOfTheSeed) {
+  const Config c = PortfolioConfig();
+  ValidateForPortfolio(c);
+  PortfolioSearch portfolio(c);
+  CmaesSearch cmaes(c);
+  GaSearch ga(c);
+  std::int64_t id = 0, cmaes_id = 0, ga_id = 1000;
+  Population last, cmaes_last, ga_last;
+  for (int g = 0; g < 8; ++g) {
+    Population pop = portfolio.Ask(last, g, id);
+    Population expected = g < kHandOver ? cmaes.Ask(cmaes_last, g, cmaes_id) : ga.Ask(ga_last, g - kHandOver, ga_id);
+    ASSERT_EQ(pop.size(), expected.size()) << g;
+    EXPECT_EQ(portfolio.ga_start().has_value(), g >= kHandOver) << g;
+    for (std::size_t i = 0; i < pop.size(); ++i) {
+      EXPECT_EQ(pop[i].genome, expected[i].genome) << g << " " << i;
+      EXPECT_EQ(pop[i].origin, expected[i].origin) << g << " " << i;
+      EXPECT_EQ(pop[i].id, id - static_cast<std::int64_t>(pop.size() - i)) << "ids run on across the hand-over";
+    }
+    FakeEvaluate(pop, c);
+    FakeEvaluate(expected, c);
+    portfolio.Tell(pop, g);
+    if (g < kHandOver) {
+      cmaes.Tell(expected, g);
+      cmaes_last = expected;
+    } else {
+      ga.Tell(expected, g - kHandOver);
+      ga_last = expected;
+    }
+    last = pop;
+  }
+  EXPECT_EQ(*portfolio.ga_start(), kHandOver);
+  EXPECT_EQ(portfolio.SaveState().at("ga"), ga.SaveState()) << "the GA's restart memory, in its own generations";
+}
+
+TEST(SearchPortfolio, HandsOverWhenCmaesHasSpentItsRestarts) {
+  // No restarts and a run of 2 generations: CMA-ES is finished long before its share of 1,000.
+  Config c = PortfolioConfig();
+  c.evolution.cmaes_restarts = CmaesRestarts::kNone;
+  c.evolution.cmaes_max_iter = 2;
+  c.evolution.portfolio_cmaes_bodies = 1000;
+  PortfolioSearch portfolio(c);
+  std::int64_t id = 0;
+  Population last;
+  for (int g = 0; g < 3; ++g) {
+    last = portfolio.Ask(last, g, id);
+    EXPECT_EQ(last.front().origin, g < 2 ? Origin::kSample : Origin::kInitial) << g;
+    FakeEvaluate(last, c);
+    portfolio.Tell(last, g);
+  }
+  EXPECT_EQ(portfolio.ga_start(), 2);
+}
+
+void ExpectSameRun(const fs::path& a, const fs::path& b) {
+  EXPECT_EQ(Read(a / "individuals.csv"), Read(b / "individuals.csv"));
+  EXPECT_EQ(Read(a / "champion.json"), Read(b / "champion.json"));
+  EXPECT_EQ(testing_support::WithoutLastColumn(Read(a / "generations.csv")),
+            testing_support::WithoutLastColumn(Read(b / "generations.csv")));
+  const nlohmann::json sa = nlohmann::json::parse(Read(a / "checkpoint.json")).at("state");
+  const nlohmann::json sb = nlohmann::json::parse(Read(b / "checkpoint.json")).at("state");
+  EXPECT_EQ(sa.at("algorithm_state"), sb.at("algorithm_state"));
+  EXPECT_EQ(sa.at("champion"), sb.at("champion"));
+}
+
+EvolveOutcome RunTo(const fs::path& dir, int workers, bool resume = false, int stop_after = -1) {
+  std::atomic<bool> stop{false};
+  return Evolve(PortfolioConfig(), {dir.string(), workers, resume}, stop, [&](const GenerationReport& r) {
+    if (r.generation == stop_after) stop = true;
+  });
+}
+
+TEST(SearchPortfolio, IndividualsCsvHoldsSamplesThenTheGasLineage) {
+  const fs::path d = FreshDir("lineage");
+  ASSERT_EQ(RunTo(d, 2).stop_reason, "generations");
+  const auto& cols = IndividualColumns();
+  const std::size_t c_gen = ColumnIndex(cols, "generation"), c_id = ColumnIndex(cols, "id"),
+                    c_origin = ColumnIndex(cols, "origin"), c_p1 = ColumnIndex(cols, "parent1");
+  std::int64_t rows = 0, offspring = 0;
+  ReadRunCsv((d / "individuals.csv").string(), cols, [&](const CsvRecord& r) {
+    const int g = int(r.values[c_gen]);
+    const std::string origin(OriginNames()[std::size_t(r.values[c_origin])]);
+    EXPECT_EQ(std::int64_t(r.values[c_id]), rows) << "ids run on from 0";
+    if (g < kHandOver) {
+      EXPECT_EQ(origin, "sample") << rows;
+    } else if (g == kHandOver) {
+      EXPECT_EQ(origin, "initial") << rows;
+    } else {
+      EXPECT_NE(origin, "sample") << rows;
+      // A GA parent is a body of the GA's previous generation, never a CMA-ES sample (an initial
+      // row, a restart's fresh draw, has none).
+      if (origin == "offspring") ++offspring;
+      if (origin != "initial") {
+        EXPECT_GE(std::int64_t(r.values[c_p1]), 12) << rows;
+      }
+    }
+    ++rows;
+  });
+  EXPECT_EQ(rows, 12 + 5 * 8);
+  EXPECT_GT(offspring, 0);
+}
+
+TEST(SearchPortfolio, SameFilesWithOneAndTwoWorkers) {
+  const fs::path a = FreshDir("w1"), b = FreshDir("w2");
+  RunTo(a, 1);
+  RunTo(b, 2);
+  ExpectSameRun(a, b);
+}
+
+TEST(SearchPortfolio, StoppedEitherSideOfTheHandOverAndResumedEqualsUninterrupted) {
+  const fs::path whole = FreshDir("whole");
+  RunTo(whole, 2);
+  // Within CMA-ES, at its last generation (the next Ask hands over), at the GA's first, within the GA.
+  for (int stop_after : {1, kHandOver - 1, kHandOver, kHandOver + 2}) {
+    const fs::path split = FreshDir("split" + std::to_string(stop_after));
+    EXPECT_TRUE(RunTo(split, 1, false, stop_after).interrupted);
+    EXPECT_EQ(RunTo(split, 2, true).stop_reason, "generations");
+    ExpectSameRun(whole, split);
+  }
+}
+
+TEST(SearchPortfolio, KilledAndResumedEqualsUninterrupted) {
+  const fs::path whole = FreshDir("kill_whole"), killed = FreshDir("kill_9");
+  RunTo(whole, 1);
+  for (int delay_ms : {40, 120, 200, 280}) {
+    std::vector<std::string> args{PDW_BINARY, "evolve", "--config", ConfigFile().string(), "--out", killed.string(),
+                                  "--workers", "2"};
+    if (fs::exists(killed / "checkpoint.json")) args.push_back("--resume");
+    const pid_t pid = testing_support::Spawn(args);
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    kill(pid, SIGKILL);
+    testing_support::WaitStatus(pid);
+  }
+  EXPECT_EQ(RunTo(killed, 2, fs::exists(killed / "checkpoint.json")).stop_reason, "generations");
+  ExpectSameRun(whole, killed);
+}
+
+/// Rewrites the checkpoint's state through `forge`, with a checksum that matches the forgery.
+void Forge(const fs::path& dir, const std::function<void(nlohmann::json& state)>& forge) {
+  nlohmann::json j = nlohmann::json::parse(Read(dir / "checkpoint.json"));
+  forge(j["state"]);
+  j["checksum"] = Fnv1a(j["state"].dump());
+  std::ofstream(dir / "checkpoint.json", std::ios::binary) << j.dump() + "\n";
+}
+
+std::string ResumeError(const fs::path& dir) {
+  std::atomic<bool> stop{false};
+  try {
+    Evolve(PortfolioConfig(), {dir.string(), 1, true}, stop);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SearchPortfolio, ResumeRefusesAForgedState) {
+  const fs::path d = FreshDir("forged");
+  RunTo(d, 2, false, kHandOver + 1);
+  const std::string cp = Read(d / "checkpoint.json");
+  auto restore = [&] { std::ofstream(d / "checkpoint.json", std::ios::binary) << cp; };
+  Forge(d, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["ga_start"] = kHandOver + 2; });
+  EXPECT_NE(ResumeError(d).find("state.algorithm_state.portfolio.ga_start: 5 is after the checkpoint's generation 4"),
+            std::string::npos);
+  restore();
+  Forge(d, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["ga"]["restarts"] = -1; });
+  EXPECT_NE(ResumeError(d).find("state.algorithm_state.portfolio.ga"), std::string::npos);
+  restore();
+  Forge(d, [](nlohmann::json& s) {
+    auto& ind = s["algorithm_state"]["population"][0];
+    ind["origin"] = "sample";
+  });
+  EXPECT_NE(ResumeError(d).find("state.algorithm_state.population[0].origin: a GA individual"), std::string::npos);
+  restore();
+  Forge(d, [](nlohmann::json& s) { s["algorithm_state"]["population"].erase(0); });
+  EXPECT_NE(ResumeError(d).find("state.algorithm_state.population: 7 individuals; the GA's population is 8"),
+            std::string::npos);
+  restore();
+  Forge(d, [](nlohmann::json& s) { s["algorithm"] = "cmaes"; });
+  EXPECT_NE(ResumeError(d).find("state.algorithm: 'cmaes' is not the config's evolution.algorithm portfolio"),
+            std::string::npos);
+  restore();
+  EXPECT_EQ(ResumeError(d), "") << "the untouched checkpoint resumes";
+  // Before the hand-over the state is CMA-ES's, and CMA-ES's checks apply.
+  const fs::path early = FreshDir("forged_early");
+  RunTo(early, 2, false, 1);
+  Forge(early, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["cmaes"]["sigma"] = -1; });
+  EXPECT_NE(ResumeError(early).find("state.algorithm_state.portfolio.cmaes.sigma: must be a finite number"),
+            std::string::npos);
+}
+
+std::string ConfigError(const std::string& yaml) {
+  try {
+    ValidateForSearch(ParseConfig(yaml, "c.yaml"));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SearchPortfolio, ConfigRulesNameTheFileLineAndKey) {
+  EXPECT_EQ(ConfigError("evolution: {algorithm: portfolio, population: 8}\n"), "");
+  EXPECT_NE(ConfigError("evolution:\n  algorithm: portfolio\n  population: 6\n")
+                .find("c.yaml:3: evolution.population: 6 is not a multiple of 4"),
+            std::string::npos)
+      << "the GA's rule";
+  EXPECT_NE(ConfigError("evolution:\n  algorithm: portfolio\n  cmaes_population: 1\n")
+                .find("c.yaml:3: evolution.cmaes_population: 1 is too few"),
+            std::string::npos)
+      << "CMA-ES's rule";
+  EXPECT_NE(ConfigError("evolution:\n  algorithm: portfolio\n  portfolio_cmaes_bodies: 0\n")
+                .find("c.yaml:3: evolution.portfolio_cmaes_bodies: 0 is out of range [1, 1000000000]"),
+            std::string::npos);
+  EXPECT_NE(ConfigError("evolution:\n  algorithm: portfolio\n  population: 16\n  islands: 2\n")
+                .find("c.yaml:4: evolution.islands: 2 islands"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace pdw
