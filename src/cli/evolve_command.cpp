@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <limits>
@@ -34,16 +35,19 @@ struct EvolveArgs {
 void PrintProgress(const GenerationReport& r, bool terminal) {
   const double rate = r.wall_time > 0 ? r.counts.evaluated / r.wall_time : 0.0;
   const int done = r.generation + 1;
-  const double per_gen = done > 0 ? r.elapsed / done : 0.0;
-  const double left = per_gen * (r.generations - done);
+  // The part of the run done: of its generations or, when the budget ends it sooner (CMA-ES's
+  // small generations, the portfolio), of its bodies.
+  double part = static_cast<double>(done) / r.generations;
+  if (r.max_bodies > 0) part = std::max(part, std::min(1.0, static_cast<double>(r.bodies) / r.max_bodies));
+  const double left = part > 0 ? r.elapsed * (1.0 - part) / part : 0.0;
   if (terminal) {
     const int width = 30;
-    const int filled = r.generations > 0 ? width * done / r.generations : width;
+    const int filled = static_cast<int>(width * part);
     std::string bar(filled, '#');
     bar.resize(width, '.');
     std::fprintf(stderr, "\r[%s] gen %d/%d  %.0f evals/s  %.0fs left  best %.4g  steps %d   ", bar.c_str(), done,
                  r.generations, rate, left, r.champion_fitness, r.best_steps);
-    if (done == r.generations) std::fprintf(stderr, "\n");
+    if (part >= 1.0) std::fprintf(stderr, "\n");
   } else {
     // Generations are numbered from 0; the count in brackets is how many are done.
     std::fprintf(stderr,

@@ -122,7 +122,7 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
     for (const RunFile& f : search->Files()) WriteFileAtomically(options.out_dir + "/" + f.name, f.text);
     if (hooks.on_generation) {
       hooks.on_generation({g, e.generations, counts, summary.wall_time, elapsed, best->result.fitness, most_steps,
-                     state.champion->result.fitness});
+                           state.champion->result.fitness, state.next_id, e.max_evaluations});
     }
     if (state.finished) {
       out.stop_reason = state.stop_reason;

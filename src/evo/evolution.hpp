@@ -27,6 +27,8 @@ struct GenerationReport {
   double best_fitness = 0;      ///< of this generation
   int best_steps = 0;           ///< most steps in this generation
   double champion_fitness = 0;  ///< best so far
+  std::int64_t bodies = 0;      ///< bodies asked for so far, this generation's included (next_id)
+  std::int64_t max_bodies = 0;  ///< the budget, evolution.max_evaluations (0: none)
 };
 
 struct EvolveOutcome {
