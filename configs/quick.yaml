@@ -1,19 +1,19 @@
 # The README's main job (scripts/demo): a small evolution, then the champion's video and the report.
 # The reference walker's world (configs/reference.yaml): a 5 degree incline, feet, short arms, the
 # leg, hip and foot ranges that walkers need, and the launch state (v_ini, omega_ini) evolved with the
-# body. The paper's GA, P = 128 for at most 120 generations (15,360 bodies), on the staged fitness
-# (eq. 1 until a body walks a cycle, then times 1 + class steps x its cycle's reward), with GA
-# restarts (restart_stall 15: a line whose best has not risen 1% in 15 generations, none of its
-# bodies alive at the timer, is drawn afresh), the first certified gait ends the run
-# (stop_certified: after each generation its new walker closest to a cycle is analysed, and a
-# certified one is the champion) and otherwise the certified champion at the end (certify_top 8:
-# the fittest ever, then the hall of walkers, certify_hall 8: the 8 distinct bodies with >= 20 class
-# steps of the whole run whose lives come closest to repeating, are analysed, and the first that the
-# gait analysis certifies is the champion). Measured on 5 seeds (docs/search.md, "Measured on the
-# quick job: other searches on its budget, and stopping on a certified gait (session 7)"): 3 of 5
-# champions are certified walkers (seed 3: period 1, max |multiplier| 0.793; seed 4, the demo's:
-# 0.821; seed 5: 0.476); seeds 1 and 2 find no walker (4 and 3 steps). 50 to 100 s of CPU, so
-# about 30 s to 1 minute of wall time on 2 idle cores (the certification runs on one thread).
+# body. The search is the portfolio (docs/search.md, "The portfolio: CMA-ES, then the GA"): CMA-ES
+# with BIPOP restarts (sigma0 0.3) for the first 4,096 bodies, then the paper's GA (P = 128,
+# restart_stall 15: a line whose best has not risen 1% in 15 generations, none of its bodies alive at
+# the timer, is drawn afresh) for the rest of a budget of 15,360 bodies, on the staged fitness (eq. 1
+# until a body walks a cycle, then times 1 + class steps x its cycle's reward). The first certified
+# gait ends the run (stop_certified: after each generation its new walker closest to a cycle is
+# analysed, and a certified one is the champion); otherwise the certified champion at the end
+# (certify_top 8 of the fittest ever, then the hall of the run's 8 walkers closest to a cycle,
+# certify_hall 8). Measured (docs/search.md, "Measured on the quick job: the portfolio (session 8)"):
+# seeds 1 to 5 all end on a certified walker, period 1 (seed 1: max |multiplier| 0.857 and 2: 0.834
+# by CMA-ES; 3: 0.793 and 4, the demo's: 0.821 by the GA; 5: 0.934 by CMA-ES), at 33 to 123 s of CPU,
+# so under about 1 minute of wall time on 2 idle cores (the certification runs on one thread).
+# 4,096 was chosen on these seeds: seeds 6 to 10 certify 2 of 5 (9 and 10, by the GA).
 world:
   slope_deg: 5
   feet: true
@@ -25,8 +25,14 @@ body:
 fitness:
   function: staged
 evolution:
+  algorithm: portfolio
+  portfolio_cmaes_bodies: 4096
+  cmaes_sigma0: 0.3
+  cmaes_restarts: bipop
   population: 128
-  generations: 120
+  # A ceiling that the budget (max_evaluations) always meets first: CMA-ES's generations are 13 bodies.
+  generations: 100000
+  max_evaluations: 15360
   seed: 1
   mutation_scale: mixed
   restart_stall: 15

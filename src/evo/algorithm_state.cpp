@@ -186,6 +186,24 @@ void PortfolioLoad(const json& j, const Config& config, const std::string& sourc
     ThrowInputError(source, 0, key + ".population",
                     std::to_string(pop.size()) + " individuals; the GA's population is " + std::to_string(p));
   }
+  // Where the hand-over happened must fit the ids: the GA began at id h = next_id - (its generations) P,
+  // after at least 2 bodies a CMA-ES generation, and (with restarts, which never end CMA-ES) once
+  // CMA-ES's share was reached, by less than one CMA-ES generation. Before it, the last generation
+  // was asked before the share was reached.
+  const std::int64_t share = config.evolution.portfolio_cmaes_bodies;
+  const bool restarts = config.evolution.cmaes_restarts != CmaesRestarts::kNone;
+  if (ga_start) {
+    const std::int64_t h = state.next_id - static_cast<std::int64_t>(state.generation - *ga_start + 1) * std::int64_t(p);
+    if (h < 2 * std::int64_t(*ga_start) || (restarts && (h < share || h >= share + 100000))) {
+      ThrowInputError(source, 0, key + ".portfolio.ga_start",
+                      std::to_string(*ga_start) + " does not fit next_id " + std::to_string(state.next_id) +
+                          ": the GA's generations would begin at id " + std::to_string(h));
+    }
+  } else if (state.next_id - static_cast<std::int64_t>(pop.size()) >= share) {
+    ThrowInputError(source, 0, key + ".portfolio",
+                    "CMA-ES's state at next_id " + std::to_string(state.next_id) + ", but its share of " +
+                        std::to_string(share) + " bodies was reached before this generation: the GA has it");
+  }
   // Both parts give ids in order from where the other left off: the last generation's are the last ones given.
   ReadRunOnGeneration(pop, config, source, key + ".population", !ga_start, state);
   state.search_state = j.at("portfolio");

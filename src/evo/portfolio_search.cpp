@@ -38,10 +38,10 @@ void PortfolioSearch::LoadState(const nlohmann::json& state, const std::string& 
   }
   if (!state.is_object() || state.size() != 2 || !state.contains("ga_start") || !state.contains("ga") ||
       !state.at("ga_start").is_number_integer() || state.at("ga_start").get<std::int64_t>() < 1 ||
-      state.at("ga_start").get<std::int64_t>() > config_.evolution.generations) {
+      state.at("ga_start").get<std::int64_t>() >= config_.evolution.generations) {
     ThrowInputError(source, 0, key,
                     "must be {\"cmaes\": {...}} before the GA takes over or {\"ga_start\": G, \"ga\": ...} after, "
-                    "G in [1, " + std::to_string(config_.evolution.generations) + "]");
+                    "G in [1, " + std::to_string(config_.evolution.generations - 1) + "]");
   }
   ga_.LoadState(state.at("ga"), source, key + ".ga");
   ga_start_ = state.at("ga_start").get<int>();

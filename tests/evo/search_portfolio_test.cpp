@@ -190,20 +190,66 @@ TEST(SearchPortfolio, StoppedEitherSideOfTheHandOverAndResumedEqualsUninterrupte
   }
 }
 
-TEST(SearchPortfolio, KilledAndResumedEqualsUninterrupted) {
-  const fs::path whole = FreshDir("kill_whole"), killed = FreshDir("kill_9");
-  RunTo(whole, 1);
-  for (int delay_ms : {40, 120, 200, 280}) {
-    std::vector<std::string> args{PDW_BINARY, "evolve", "--config", ConfigFile().string(), "--out", killed.string(),
-                                  "--workers", "2"};
-    if (fs::exists(killed / "checkpoint.json")) args.push_back("--resume");
-    const pid_t pid = testing_support::Spawn(args);
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-    kill(pid, SIGKILL);
-    testing_support::WaitStatus(pid);
+/// Starts pdw evolve on the run (with --resume once it has a checkpoint) and kills it with SIGKILL
+/// as soon as its checkpoint holds generation `generation` or a later one: true when the run it
+/// leaves is unfinished, i.e. the kill came mid-run.
+bool KilledOnceAt(const fs::path& out, int generation) {
+  std::vector<std::string> args{PDW_BINARY, "evolve", "--config", ConfigFile().string(), "--out", out.string(),
+                                "--workers", "2"};
+  if (fs::exists(out / "checkpoint.json")) args.push_back("--resume");
+  const pid_t pid = testing_support::Spawn(args);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  nlohmann::json state;
+  while (std::chrono::steady_clock::now() < deadline) {
+    // NOTE: the checkpoint is replaced by a rename, so a read sees a whole one or the one before.
+    if (fs::exists(out / "checkpoint.json")) {
+      state = nlohmann::json::parse(Read(out / "checkpoint.json")).at("state");
+      if (state.at("generation").get<int>() >= generation) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
+  kill(pid, SIGKILL);
+  testing_support::WaitStatus(pid);
+  return !nlohmann::json::parse(Read(out / "checkpoint.json")).at("state").at("finished").get<bool>();
+}
+
+TEST(SearchPortfolio, KilledAndResumedEqualsUninterrupted) {
+  const fs::path whole = FreshDir("kill_whole");
+  RunTo(whole, 1);
+  // Killed once CMA-ES's last generation is written (the resume hands over) and once the GA's
+  // first is, then at moments anywhere.
+  for (int at : {kHandOver - 1, kHandOver}) {
+    const fs::path killed = FreshDir("kill_at" + std::to_string(at));
+    EXPECT_TRUE(KilledOnceAt(killed, at)) << "the run ended before its kill at generation " << at;
+    EXPECT_EQ(RunTo(killed, 2, true).stop_reason, "generations");
+    ExpectSameRun(whole, killed);
+  }
+  const fs::path killed = FreshDir("kill_9");
+  testing_support::EvolveKilledAt(PDW_BINARY, ConfigFile(), killed, {40, 120, 200, 280});
   EXPECT_EQ(RunTo(killed, 2, fs::exists(killed / "checkpoint.json")).stop_reason, "generations");
   ExpectSameRun(whole, killed);
+}
+
+TEST(SearchPortfolio, HandsOverOnResumeWhenCmaesWasFinished) {
+  // CMA-ES without restarts ends after its 2nd generation (cmaes_max_iter 2): a run stopped there
+  // holds a finished CMA-ES, and the resumed run hands over at once, as the run never stopped did.
+  Config c = PortfolioConfig();
+  c.evolution.cmaes_restarts = CmaesRestarts::kNone;
+  c.evolution.cmaes_max_iter = 2;
+  c.evolution.portfolio_cmaes_bodies = 1000;
+  c.evolution.generations = 5;
+  const fs::path whole = FreshDir("finished_whole"), split = FreshDir("finished_split");
+  std::atomic<bool> never{false};
+  ASSERT_EQ(Evolve(c, {whole.string(), 2, false}, never).stop_reason, "generations");
+  std::atomic<bool> stop{false};
+  EXPECT_TRUE(Evolve(c, {split.string(), 1, false}, stop, [&](const GenerationReport& r) {
+                if (r.generation == 1) stop = true;
+              }).interrupted);
+  std::atomic<bool> go{false};
+  EXPECT_EQ(Evolve(c, {split.string(), 2, true}, go).stop_reason, "generations");
+  ExpectSameRun(whole, split);
+  const nlohmann::json s = nlohmann::json::parse(Read(split / "checkpoint.json")).at("state");
+  EXPECT_EQ(s.at("algorithm_state").at("portfolio").at("ga_start"), 2);
 }
 
 /// Rewrites the checkpoint's state through `forge`, with a checksum that matches the forgery.
@@ -233,6 +279,10 @@ TEST(SearchPortfolio, ResumeRefusesAForgedState) {
   EXPECT_NE(ResumeError(d).find("state.algorithm_state.portfolio.ga_start: 5 is after the checkpoint's generation 4"),
             std::string::npos);
   restore();
+  Forge(d, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["ga_start"] = 1; });
+  EXPECT_NE(ResumeError(d).find("state.algorithm_state.portfolio.ga_start: 1 does not fit next_id 28"), std::string::npos)
+      << "the GA's 4 generations of 8 would begin at id -4";
+  restore();
   Forge(d, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["ga"]["restarts"] = -1; });
   EXPECT_NE(ResumeError(d).find("state.algorithm_state.portfolio.ga"), std::string::npos);
   restore();
@@ -257,6 +307,15 @@ TEST(SearchPortfolio, ResumeRefusesAForgedState) {
   Forge(early, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["cmaes"]["sigma"] = -1; });
   EXPECT_NE(ResumeError(early).find("state.algorithm_state.portfolio.cmaes.sigma: must be a finite number"),
             std::string::npos);
+  // CMA-ES's state in a generation asked after its share of 12 was reached: that one was the GA's.
+  const fs::path late = FreshDir("forged_late");
+  RunTo(late, 2, false, 1);
+  Forge(late, [](nlohmann::json& s) { s["next_id"] = 16; });
+  EXPECT_NE(ResumeError(late).find("state.algorithm_state.portfolio: CMA-ES's state at next_id 16, but its share of 12 "
+                                   "bodies was reached before this generation"),
+            std::string::npos)
+      << ResumeError(late);
+
 }
 
 std::string ConfigError(const std::string& yaml) {
@@ -284,6 +343,16 @@ TEST(SearchPortfolio, ConfigRulesNameTheFileLineAndKey) {
   EXPECT_NE(ConfigError("evolution:\n  algorithm: portfolio\n  population: 16\n  islands: 2\n")
                 .find("c.yaml:4: evolution.islands: 2 islands"),
             std::string::npos);
+}
+
+TEST(SearchPortfolio, ItsShareIsWrittenToConfigYamlOnlyWhenNotTheDefault) {
+  // The config.yaml (and config hash) of runs made before the key existed stay as they were, so
+  // those runs still resume; a share that is set is written and read back.
+  const Config defaults = Config::Defaults();
+  EXPECT_EQ(ToYaml(defaults).find("portfolio_cmaes_bodies"), std::string::npos);
+  const Config c = PortfolioConfig();
+  EXPECT_NE(ToYaml(c).find("portfolio_cmaes_bodies: 12"), std::string::npos);
+  EXPECT_EQ(ParseConfig(ToYaml(c), "c.yaml").evolution.portfolio_cmaes_bodies, 12);
 }
 
 }  // namespace
