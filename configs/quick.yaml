@@ -13,7 +13,8 @@
 # seeds 1 to 5 all end on a certified walker, period 1 (seed 1: max |multiplier| 0.857 and 2: 0.834
 # by CMA-ES; 3: 0.793 and 4, the demo's: 0.821 by the GA; 5: 0.934 by CMA-ES), at 33 to 123 s of CPU,
 # so under about 1 minute of wall time on 2 idle cores (the certification runs on one thread).
-# 4,096 was chosen on these seeds: seeds 6 to 10 certify 2 of 5 (9 and 10, by the GA).
+# 4,096 was chosen on these seeds: on seeds 6 to 10 it certifies 2 of 5 (9 and 10, by the GA), on the
+# fresh seeds 11 to 15 none (the GA alone: 1), so 7 of 15 against the GA alone's 6.
 world:
   slope_deg: 5
   feet: true

@@ -76,7 +76,7 @@ struct RunSummary {
   double best_fitness = 0;            ///< the largest fitness of the run
   double final_mean_steps = 0;        ///< steps_mean of the last generation
   double wall_time = 0;               ///< sum of generations.csv wall_time (unit: s)
-  std::string algorithm;              ///< evolution.algorithm: ga, cmaes or map_elites
+  std::string algorithm;              ///< evolution.algorithm: ga, cmaes, map_elites or portfolio
   std::string fitness_function;       ///< fitness.function of the config
 };
 

@@ -1,4 +1,4 @@
-// pdw evolve: the paper's genetic algorithm or CMA-ES (docs/search.md), on every core, resumable; under mpirun or srun, on
+// pdw evolve: the paper's genetic algorithm, CMA-ES, MAP-Elites or the portfolio (docs/search.md), on every core, resumable; under mpirun or srun, on
 // every rank of the job (rank 0 searches and writes the run, the others evaluate).
 
 #include <unistd.h>
@@ -128,7 +128,7 @@ int RunCommand(const EvolveArgs& args) {
 
 void AddEvolveCommand(CLI::App& app, Action& action) {
   auto opt = std::make_shared<EvolveArgs>();
-  CLI::App* cmd = app.add_subcommand("evolve", "Evolve bodies with the paper's genetic algorithm, CMA-ES or MAP-Elites (evolution.algorithm)");
+  CLI::App* cmd = app.add_subcommand("evolve", "Evolve bodies with the paper's genetic algorithm, CMA-ES, MAP-Elites or the portfolio of CMA-ES then the GA (evolution.algorithm)");
   cmd->add_option("--config", opt->config, "Config file (YAML), e.g. configs/quick.yaml")->required();
   cmd->add_option("--out", opt->out, "Run directory to write (docs/run_directory.md)")->required();
   AddNumericOption(cmd, "--workers", opt->workers,
