@@ -28,13 +28,14 @@
 #include "support/command.hpp"
 #include "support/process.hpp"
 #include "support/run_files.hpp"
-#include "util/fnv1a.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace pdw {
 namespace {
+
+using testing_support::ForgeCheckpoint;
 
 constexpr const char* kRun =
     "world: {slope_deg: 10}\n"
@@ -78,14 +79,6 @@ fs::path RunStoppedAfter(const std::string& name, int last, const Config& config
   });
   EXPECT_TRUE(r.interrupted || r.stop_reason == "generations");
   return d;
-}
-
-/// Rewrites the checkpoint's state through `forge`, with a checksum that matches the forgery.
-void Forge(const fs::path& dir, const std::function<void(json& state)>& forge) {
-  json j = json::parse(Read(dir / "checkpoint.json"));
-  forge(j["state"]);
-  j["checksum"] = Fnv1a(j["state"].dump());
-  Write(dir / "checkpoint.json", j.dump() + "\n");
 }
 
 /// Resuming `dir` is refused with a message holding `what`, and leaves every file as it was.
@@ -177,7 +170,7 @@ TEST(RunDirectory, RefusesAForgedPopulation) {
   const std::string cp = Read(d / "checkpoint.json");
   for (std::size_t n : {0u, 3u, 4u}) {
     Write(d / "checkpoint.json", cp);
-    Forge(d, [n](json& s) { s["algorithm_state"]["population"].get_ref<json::array_t&>().resize(n); });
+    ForgeCheckpoint(d, [n](json& s) { s["algorithm_state"]["population"].get_ref<json::array_t&>().resize(n); });
     ExpectRefused(d, "state.algorithm_state.population: " + std::to_string(n) + " individuals; the run's population is 8");
   }
 }
@@ -185,19 +178,19 @@ TEST(RunDirectory, RefusesAForgedPopulation) {
 TEST(RunDirectory, RefusesAForgedGenerationAndIds) {
   const fs::path d = RunStoppedAfter("forged_gen", 1);
   const std::string cp = Read(d / "checkpoint.json");
-  Forge(d, [](json& s) { s["generation"] = INT_MAX; });
+  ForgeCheckpoint(d, [](json& s) { s["generation"] = INT_MAX; });
   ExpectRefused(d, "state.generation: must be a whole number in [0, 3]");
   Write(d / "checkpoint.json", cp);
-  Forge(d, [](json& s) { s["next_id"] = 17; });
+  ForgeCheckpoint(d, [](json& s) { s["next_id"] = 17; });
   ExpectRefused(d, "state.next_id: 17 is not (generation + 1) x population = 16");
   Write(d / "checkpoint.json", cp);
-  Forge(d, [](json& s) { std::swap(s["algorithm_state"]["population"][0], s["algorithm_state"]["population"][1]); });
+  ForgeCheckpoint(d, [](json& s) { std::swap(s["algorithm_state"]["population"][0], s["algorithm_state"]["population"][1]); });
   ExpectRefused(d, "state.algorithm_state.population[0].id: 9 is not this generation's id 8");
   Write(d / "checkpoint.json", cp);
-  Forge(d, [](json& s) { s["champion"]["id"] = 15; s["champion_generation"] = 0; });
+  ForgeCheckpoint(d, [](json& s) { s["champion"]["id"] = 15; s["champion_generation"] = 0; });
   ExpectRefused(d, "state.champion.id: is not an id of generation 0");
   Write(d / "checkpoint.json", cp);
-  Forge(d, [](json& s) { s["finished"] = true; s["stop_reason"] = "generations"; });
+  ForgeCheckpoint(d, [](json& s) { s["finished"] = true; s["stop_reason"] = "generations"; });
   ExpectRefused(d, "state.stop_reason: 'generations' does not fit generation 1 of 4");
 }
 
@@ -208,26 +201,26 @@ TEST(RunDirectory, RefusesAStopForABudgetNotSpent) {
       "world: {slope_deg: 10}\nsimulation: {max_time: 1}\n"
       "evolution: {population: 8, generations: 4, seed: 5, max_evaluations: 20}\n");
   const fs::path d = RunStoppedAfter("forged_budget", 1, budget);
-  Forge(d, [](json& s) { s["finished"] = true; s["stop_reason"] = "max_evaluations"; });
+  ForgeCheckpoint(d, [](json& s) { s["finished"] = true; s["stop_reason"] = "max_evaluations"; });
   ExpectRefused(d, "state.stop_reason: 'max_evaluations' does not fit generation 1 of 4", budget);
 }
 
 TEST(RunDirectory, RefusesForgedCsvSizes) {
   const fs::path d = RunStoppedAfter("forged_sizes", 1);
   const std::string cp = Read(d / "checkpoint.json");
-  Forge(d, [](json& s) { s["individuals_bytes"] = 0; s["generations_bytes"] = 0; });
+  ForgeCheckpoint(d, [](json& s) { s["individuals_bytes"] = 0; s["generations_bytes"] = 0; });
   ExpectRefused(d, "state.individuals_bytes: must be a whole number in [1, ");
   Write(d / "checkpoint.json", cp);
-  Forge(d, [](json& s) { s["individuals_bytes"] = s["individuals_bytes"].get<std::int64_t>() - 5; });
+  ForgeCheckpoint(d, [](json& s) { s["individuals_bytes"] = s["individuals_bytes"].get<std::int64_t>() - 5; });
   ExpectRefused(d, "individuals.csv:17: the checkpoint's size of this file ends inside this line");
   Write(d / "checkpoint.json", cp);
   // A size at a row's end, but a generation short.
   const std::string csv = Read(d / "individuals.csv");
   const std::size_t cut = csv.rfind('\n', csv.size() - 2) + 1;
-  Forge(d, [cut](json& s) { s["individuals_bytes"] = cut; });
+  ForgeCheckpoint(d, [cut](json& s) { s["individuals_bytes"] = cut; });
   ExpectRefused(d, "individuals.csv: 15 rows within the checkpoint's size; generations 0..1 have 16");
   Write(d / "checkpoint.json", cp);
-  Forge(d, [](json& s) { s["generations_bytes"] = s["generations_bytes"].get<std::int64_t>() + 1000; });
+  ForgeCheckpoint(d, [](json& s) { s["generations_bytes"] = s["generations_bytes"].get<std::int64_t>() + 1000; });
   ExpectRefused(d, "a CSV is shorter than its checkpoint says");
 }
 
@@ -248,17 +241,17 @@ TEST(RunDirectory, RefusesAForeignFormatVersionOrAlgorithm) {
   Write(d / "checkpoint.json", j.dump());
   ExpectRefused(d, "checkpoint.json: version: \"2\": this pdw resumes checkpoints of version 2");
   Write(d / "checkpoint.json", cp);
-  Forge(d, [](json& s) { s["algorithm"] = "pso"; });
+  ForgeCheckpoint(d, [](json& s) { s["algorithm"] = "pso"; });
   ExpectRefused(d, "state.algorithm: 'pso' is not an algorithm this pdw knows");
   Write(d / "checkpoint.json", cp);
   // An algorithm pdw knows, but not the run's.
-  Forge(d, [](json& s) { s["algorithm"] = "cmaes"; });
+  ForgeCheckpoint(d, [](json& s) { s["algorithm"] = "cmaes"; });
   ExpectRefused(d, "state.algorithm: 'cmaes' is not the config's evolution.algorithm ga");
   Write(d / "checkpoint.json", cp);
-  Forge(d, [](json& s) { s["algorithm_version"] = 7; });
+  ForgeCheckpoint(d, [](json& s) { s["algorithm_version"] = 7; });
   ExpectRefused(d, "state.algorithm_version: this pdw reads version 1 of the ga's state");
   Write(d / "checkpoint.json", cp);
-  Forge(d, [](json& s) { s["extra"] = 1; });
+  ForgeCheckpoint(d, [](json& s) { s["extra"] = 1; });
   ExpectRefused(d, "state.extra: unknown key");
   Write(d / "checkpoint.json", cp.substr(0, cp.size() / 2));
   ExpectRefused(d, "damaged checkpoint (not JSON)");
@@ -269,17 +262,17 @@ TEST(RunDirectory, RefusesAForeignFormatVersionOrAlgorithm) {
 TEST(RunDirectory, RefusesForgedIndividuals) {
   const fs::path d = RunStoppedAfter("forged_ind", 1);
   const std::string cp = Read(d / "checkpoint.json");
-  Forge(d, [](json& s) { s["algorithm_state"]["population"][2]["genes"][3] = 100.0; });
+  ForgeCheckpoint(d, [](json& s) { s["algorithm_state"]["population"][2]["genes"][3] = 100.0; });
   ExpectRefused(d, "state.algorithm_state.population[2].genes[3]: m_h must be a number in the run's range [1, 10] kg");
   Write(d / "checkpoint.json", cp);
-  Forge(d, [](json& s) { s["champion"]["origin"] = "cloned"; });
+  ForgeCheckpoint(d, [](json& s) { s["champion"]["origin"] = "cloned"; });
   ExpectRefused(d, "state.champion.origin: must be one of: initial, survivor, offspring");
   Write(d / "checkpoint.json", cp);
-  Forge(d, [](json& s) { s["champion"]["result"].erase("steps"); });
+  ForgeCheckpoint(d, [](json& s) { s["champion"]["result"].erase("steps"); });
   ExpectRefused(d, "state.champion.result: is not a result as pdw writes it");
   Write(d / "checkpoint.json", cp);
   // A result that the CSV does not hold: the checkpoint is not this run's.
-  Forge(d, [](json& s) { s["algorithm_state"]["population"][5]["result"]["fitness"] = 1234.5; });
+  ForgeCheckpoint(d, [](json& s) { s["algorithm_state"]["population"][5]["result"]["fitness"] = 1234.5; });
   ExpectRefused(d, "individuals.csv:15: fitness: is not the checkpoint's; the checkpoint belongs to another run");
 }
 
@@ -306,13 +299,13 @@ TEST(RunDirectory, RefusesAConfigEditedAfterTheRunBegan) {
   Config other = RunConfig();
   other.world.slope_deg = 12;
   ExpectRefused(e, "differs from the run's own config", other);
-  Forge(e, [](json& s) { s["run"]["seed"] = 99; });
+  ForgeCheckpoint(e, [](json& s) { s["run"]["seed"] = 99; });
   ExpectRefused(e, "state.run.seed: is not the run's seed 5");
 }
 
 TEST(RunDirectory, ForgedCheckpointExitsTwoOnOneLine) {
   const fs::path d = RunStoppedAfter("forged_cli", 1);
-  Forge(d, [](json& s) { s["generation"] = -1; });
+  ForgeCheckpoint(d, [](json& s) { s["generation"] = -1; });
   const auto before = Snapshot(d);
   const auto r = testing_support::RunCommand(std::string(PDW_BINARY) + " evolve --config " + ConfigFile().string() +
                                              " --out " + d.string() + " --resume --workers 1");

@@ -22,12 +22,13 @@
 #include "evo/run_format.hpp"
 #include "support/process.hpp"
 #include "support/run_files.hpp"
-#include "util/fnv1a.hpp"
 
 namespace fs = std::filesystem;
 
 namespace pdw {
 namespace {
+
+using testing_support::ForgeCheckpoint;
 
 // A tiny CMA-ES run. NOTE: cmaes_max_iter 3 ends every CMA-ES run after three generations, so these
 // eight generations cross two BIPOP restarts of both regimes and generations of different sizes
@@ -201,14 +202,6 @@ TEST(SearchCmaes, KilledAndResumedEqualsUninterrupted) {
   ExpectSameRun(whole, killed);
 }
 
-/// Rewrites the checkpoint's state through `forge`, with a checksum that matches the forgery.
-void Forge(const fs::path& dir, const std::function<void(nlohmann::json& state)>& forge) {
-  nlohmann::json j = nlohmann::json::parse(Read(dir / "checkpoint.json"));
-  forge(j["state"]);
-  j["checksum"] = Fnv1a(j["state"].dump());
-  std::ofstream(dir / "checkpoint.json", std::ios::binary) << j.dump() + "\n";
-}
-
 std::string ResumeError(const fs::path& dir) {
   std::atomic<bool> stop{false};
   try {
@@ -223,16 +216,16 @@ TEST(SearchCmaes, ResumeRefusesAForgedState) {
   const fs::path d = FreshDir("forged");
   RunTo(d, 2, false, 4);
   const std::string cp = Read(d / "checkpoint.json");
-  Forge(d, [](nlohmann::json& s) { s["algorithm_state"]["cmaes"]["sigma"] = -1; });
+  ForgeCheckpoint(d, [](nlohmann::json& s) { s["algorithm_state"]["cmaes"]["sigma"] = -1; });
   EXPECT_NE(ResumeError(d).find("state.algorithm_state.cmaes.sigma: must be a finite number"), std::string::npos);
   std::ofstream(d / "checkpoint.json", std::ios::binary) << cp;
-  Forge(d, [](nlohmann::json& s) { s["algorithm_state"]["population"][0]["id"] = 0; });
+  ForgeCheckpoint(d, [](nlohmann::json& s) { s["algorithm_state"]["population"][0]["id"] = 0; });
   EXPECT_NE(ResumeError(d).find("state.algorithm_state.population[0].id"), std::string::npos);
   std::ofstream(d / "checkpoint.json", std::ios::binary) << cp;
-  Forge(d, [](nlohmann::json& s) { s["algorithm"] = "ga"; });
+  ForgeCheckpoint(d, [](nlohmann::json& s) { s["algorithm"] = "ga"; });
   EXPECT_NE(ResumeError(d).find("state.algorithm: 'ga' is not the config's evolution.algorithm cmaes"), std::string::npos);
   std::ofstream(d / "checkpoint.json", std::ios::binary) << cp;
-  Forge(d, [](nlohmann::json& s) { s["next_id"] = s["next_id"].get<int>() + 1; });
+  ForgeCheckpoint(d, [](nlohmann::json& s) { s["next_id"] = s["next_id"].get<int>() + 1; });
   EXPECT_NE(ResumeError(d), "");
   std::ofstream(d / "checkpoint.json", std::ios::binary) << cp;
   EXPECT_EQ(ResumeError(d), "") << "the untouched checkpoint resumes";

@@ -23,12 +23,13 @@
 #include "evo/run_format.hpp"
 #include "support/process.hpp"
 #include "support/run_files.hpp"
-#include "util/fnv1a.hpp"
 
 namespace fs = std::filesystem;
 
 namespace pdw {
 namespace {
+
+using testing_support::ForgeCheckpoint;
 
 // A tiny portfolio run. NOTE: CMA-ES's generations 0-2 are lambda 4 (12 bodies, the share), so
 // the GA takes over at generation 3 and runs its generations 0-4 of 8 bodies, with restarts
@@ -123,11 +124,10 @@ TEST(SearchPortfolio, HandsOverWhenCmaesHasSpentItsRestarts) {
   EXPECT_EQ(portfolio.ga_start(), 2);
 }
 
+/// The same run files (testing_support::ExpectSameRun) and the same algorithm state and champion in
+/// the checkpoint.
 void ExpectSameRun(const fs::path& a, const fs::path& b) {
-  EXPECT_EQ(Read(a / "individuals.csv"), Read(b / "individuals.csv"));
-  EXPECT_EQ(Read(a / "champion.json"), Read(b / "champion.json"));
-  EXPECT_EQ(testing_support::WithoutLastColumn(Read(a / "generations.csv")),
-            testing_support::WithoutLastColumn(Read(b / "generations.csv")));
+  testing_support::ExpectSameRun(a, b);
   const nlohmann::json sa = nlohmann::json::parse(Read(a / "checkpoint.json")).at("state");
   const nlohmann::json sb = nlohmann::json::parse(Read(b / "checkpoint.json")).at("state");
   EXPECT_EQ(sa.at("algorithm_state"), sb.at("algorithm_state"));
@@ -252,14 +252,6 @@ TEST(SearchPortfolio, HandsOverOnResumeWhenCmaesWasFinished) {
   EXPECT_EQ(s.at("algorithm_state").at("portfolio").at("ga_start"), 2);
 }
 
-/// Rewrites the checkpoint's state through `forge`, with a checksum that matches the forgery.
-void Forge(const fs::path& dir, const std::function<void(nlohmann::json& state)>& forge) {
-  nlohmann::json j = nlohmann::json::parse(Read(dir / "checkpoint.json"));
-  forge(j["state"]);
-  j["checksum"] = Fnv1a(j["state"].dump());
-  std::ofstream(dir / "checkpoint.json", std::ios::binary) << j.dump() + "\n";
-}
-
 std::string ResumeError(const fs::path& dir) {
   std::atomic<bool> stop{false};
   try {
@@ -275,28 +267,28 @@ TEST(SearchPortfolio, ResumeRefusesAForgedState) {
   RunTo(d, 2, false, kHandOver + 1);
   const std::string cp = Read(d / "checkpoint.json");
   auto restore = [&] { std::ofstream(d / "checkpoint.json", std::ios::binary) << cp; };
-  Forge(d, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["ga_start"] = kHandOver + 2; });
+  ForgeCheckpoint(d, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["ga_start"] = kHandOver + 2; });
   EXPECT_NE(ResumeError(d).find("state.algorithm_state.portfolio.ga_start: 5 is after the checkpoint's generation 4"),
             std::string::npos);
   restore();
-  Forge(d, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["ga_start"] = 1; });
+  ForgeCheckpoint(d, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["ga_start"] = 1; });
   EXPECT_NE(ResumeError(d).find("state.algorithm_state.portfolio.ga_start: 1 does not fit next_id 28"), std::string::npos)
       << "the GA's 4 generations of 8 would begin at id -4";
   restore();
-  Forge(d, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["ga"]["restarts"] = -1; });
+  ForgeCheckpoint(d, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["ga"]["restarts"] = -1; });
   EXPECT_NE(ResumeError(d).find("state.algorithm_state.portfolio.ga"), std::string::npos);
   restore();
-  Forge(d, [](nlohmann::json& s) {
+  ForgeCheckpoint(d, [](nlohmann::json& s) {
     auto& ind = s["algorithm_state"]["population"][0];
     ind["origin"] = "sample";
   });
   EXPECT_NE(ResumeError(d).find("state.algorithm_state.population[0].origin: a GA individual"), std::string::npos);
   restore();
-  Forge(d, [](nlohmann::json& s) { s["algorithm_state"]["population"].erase(0); });
+  ForgeCheckpoint(d, [](nlohmann::json& s) { s["algorithm_state"]["population"].erase(0); });
   EXPECT_NE(ResumeError(d).find("state.algorithm_state.population: 7 individuals; the GA's population is 8"),
             std::string::npos);
   restore();
-  Forge(d, [](nlohmann::json& s) { s["algorithm"] = "cmaes"; });
+  ForgeCheckpoint(d, [](nlohmann::json& s) { s["algorithm"] = "cmaes"; });
   EXPECT_NE(ResumeError(d).find("state.algorithm: 'cmaes' is not the config's evolution.algorithm portfolio"),
             std::string::npos);
   restore();
@@ -304,13 +296,13 @@ TEST(SearchPortfolio, ResumeRefusesAForgedState) {
   // Before the hand-over the state is CMA-ES's, and CMA-ES's checks apply.
   const fs::path early = FreshDir("forged_early");
   RunTo(early, 2, false, 1);
-  Forge(early, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["cmaes"]["sigma"] = -1; });
+  ForgeCheckpoint(early, [](nlohmann::json& s) { s["algorithm_state"]["portfolio"]["cmaes"]["sigma"] = -1; });
   EXPECT_NE(ResumeError(early).find("state.algorithm_state.portfolio.cmaes.sigma: must be a finite number"),
             std::string::npos);
   // CMA-ES's state in a generation asked after its share of 12 was reached: that one was the GA's.
   const fs::path late = FreshDir("forged_late");
   RunTo(late, 2, false, 1);
-  Forge(late, [](nlohmann::json& s) { s["next_id"] = 16; });
+  ForgeCheckpoint(late, [](nlohmann::json& s) { s["next_id"] = 16; });
   EXPECT_NE(ResumeError(late).find("state.algorithm_state.portfolio: CMA-ES's state at next_id 16, but its share of 12 "
                                    "bodies was reached before this generation"),
             std::string::npos)

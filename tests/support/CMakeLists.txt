@@ -1,8 +1,9 @@
 # pdw::test_support: the helpers more than one test suite needs (files of a run, starting and
 # signalling programs). Header-only helpers (command.hpp, the inline part of run_files.hpp) need
-# no link; process.hpp and ExpectSameRun do.
+# no link; process.hpp, ExpectSameRun and ForgeCheckpoint do.
 find_package(GTest REQUIRED)
 add_library(pdw_test_support STATIC process.cpp run_files.cpp)
 add_library(pdw::test_support ALIAS pdw_test_support)
 target_include_directories(pdw_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(pdw_test_support PUBLIC GTest::gtest PRIVATE pdw_options)
+target_include_directories(pdw_test_support PRIVATE ${PROJECT_SOURCE_DIR}/src)  # util/fnv1a.hpp (header-only)
+target_link_libraries(pdw_test_support PUBLIC GTest::gtest nlohmann_json::nlohmann_json PRIVATE pdw_options)

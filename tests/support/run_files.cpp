@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include "util/fnv1a.hpp"
+
 namespace pdw::testing_support {
 
 void ExpectSameRun(const std::filesystem::path& a, const std::filesystem::path& b) {
@@ -14,6 +18,13 @@ void ExpectSameRun(const std::filesystem::path& a, const std::filesystem::path& 
   EXPECT_EQ(ReadFile(a / "config.yaml"), ReadFile(b / "config.yaml")) << a << " vs " << b;
   EXPECT_EQ(WithoutLastColumn(ReadFile(a / "generations.csv")), WithoutLastColumn(ReadFile(b / "generations.csv")))
       << a << " vs " << b;
+}
+
+void ForgeCheckpoint(const std::filesystem::path& dir, const std::function<void(nlohmann::json& state)>& forge) {
+  nlohmann::json j = nlohmann::json::parse(ReadFile(dir / "checkpoint.json"));
+  forge(j["state"]);
+  j["checksum"] = Fnv1a(j["state"].dump());
+  std::ofstream(dir / "checkpoint.json", std::ios::binary) << j.dump() + "\n";
 }
 
 }  // namespace pdw::testing_support

@@ -7,9 +7,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 namespace pdw::testing_support {
 
@@ -50,5 +53,9 @@ inline std::vector<std::string> Listing(const std::filesystem::path& dir) {
 /// Adds a test failure unless runs `a` and `b` hold the same individuals.csv, champion.json and
 /// config.yaml, and the same generations.csv but for its wall_time column.
 void ExpectSameRun(const std::filesystem::path& a, const std::filesystem::path& b);
+
+/// Rewrites the state of `dir`'s checkpoint.json through `forge` and gives it the checksum that
+/// matches the forgery, so a resume meets the forged state itself rather than a damaged file.
+void ForgeCheckpoint(const std::filesystem::path& dir, const std::function<void(nlohmann::json& state)>& forge);
 
 }  // namespace pdw::testing_support
