@@ -1,15 +1,18 @@
 #pragma once
 // Whole evolutions for the run-loop tests (tests/evo/evolution_*_test.cpp), written once: a search
 // near the reference walker, where some bodies walk to the timer on a cycle within a few
-// generations of 8, and a run on threads that can be stopped after a given generation.
+// generations of 8, a run on threads that can be stopped after a given generation, and the
+// refusal of a resume.
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <string>
 
 #include "core/config.hpp"
+#include "core/input_error.hpp"
 #include "evo/evaluator.hpp"
 #include "evo/evolution.hpp"
 #include "sim/sim_fixtures.hpp"
@@ -48,6 +51,18 @@ inline EvolveOutcome EvolveOnThreads(const Config& c, const std::filesystem::pat
     if (r.generation == stop_after) stop = true;
   };
   return Evolve(c, {dir.string(), workers, resume}, threads, stop, h);
+}
+
+/// The one-line message with which resuming the run in `dir` under `c` is refused; "" when it resumes
+/// (and then runs to its end on one thread).
+inline std::string ResumeRefusal(const Config& c, const std::filesystem::path& dir) {
+  std::atomic<bool> stop{false};
+  try {
+    Evolve(c, {dir.string(), 1, true}, stop);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace pdw::testing_support

@@ -6,19 +6,14 @@
 
 #include <gtest/gtest.h>
 
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <thread>
 
 #include "core/input_error.hpp"
 #include "evo/evolution.hpp"
+#include "evo/evolve_fixtures.hpp"
 #include "evo/run_format.hpp"
 #include "support/process.hpp"
 #include "support/run_files.hpp"
@@ -28,7 +23,9 @@ namespace fs = std::filesystem;
 namespace pdw {
 namespace {
 
+using testing_support::ExpectSameRunAndCheckpoint;
 using testing_support::ForgeCheckpoint;
+using testing_support::ResumeRefusal;
 
 // A tiny CMA-ES run. NOTE: cmaes_max_iter 3 ends every CMA-ES run after three generations, so these
 // eight generations cross two BIPOP restarts of both regimes and generations of different sizes
@@ -54,19 +51,6 @@ const fs::path& ConfigFile() {
 }
 
 Config CmaesConfig() { return LoadConfig(ConfigFile().string()); }
-
-std::string WithoutWallTime(const std::string& csv) { return testing_support::WithoutLastColumn(csv); }
-
-void ExpectSameRun(const fs::path& a, const fs::path& b) {
-  EXPECT_EQ(Read(a / "individuals.csv"), Read(b / "individuals.csv"));
-  EXPECT_EQ(Read(a / "champion.json"), Read(b / "champion.json"));
-  EXPECT_EQ(Read(a / "config.yaml"), Read(b / "config.yaml"));
-  EXPECT_EQ(WithoutWallTime(Read(a / "generations.csv")), WithoutWallTime(Read(b / "generations.csv")));
-  const nlohmann::json sa = nlohmann::json::parse(Read(a / "checkpoint.json")).at("state");
-  const nlohmann::json sb = nlohmann::json::parse(Read(b / "checkpoint.json")).at("state");
-  EXPECT_EQ(sa.at("algorithm_state"), sb.at("algorithm_state"));
-  EXPECT_EQ(sa.at("champion"), sb.at("champion"));
-}
 
 EvolveOutcome RunTo(const fs::path& dir, int workers, bool resume = false, int stop_after = -1) {
   std::atomic<bool> stop{false};
@@ -169,7 +153,7 @@ TEST(SearchCmaes, SameFilesWithOneAndTwoWorkers) {
   const fs::path a = FreshDir("w1"), b = FreshDir("w2");
   RunTo(a, 1);
   RunTo(b, 2);
-  ExpectSameRun(a, b);
+  ExpectSameRunAndCheckpoint(a, b);
 }
 
 TEST(SearchCmaes, StoppedAtAGenerationBoundaryAndResumedEqualsUninterrupted) {
@@ -181,36 +165,20 @@ TEST(SearchCmaes, StoppedAtAGenerationBoundaryAndResumedEqualsUninterrupted) {
     EXPECT_TRUE(RunTo(split, 1, false, stop_after).interrupted);
     const EvolveOutcome rest = RunTo(split, 2, true);
     EXPECT_EQ(rest.stop_reason, "generations");
-    ExpectSameRun(whole, split);
+    ExpectSameRunAndCheckpoint(whole, split);
   }
 }
 
 TEST(SearchCmaes, KilledAndResumedEqualsUninterrupted) {
   const fs::path whole = FreshDir("kill_whole"), killed = FreshDir("kill_9");
   RunTo(whole, 1);
-  for (int delay_ms : {40, 120, 200, 280}) {
-    std::vector<std::string> args{PDW_BINARY, "evolve", "--config", ConfigFile().string(), "--out", killed.string(),
-                                  "--workers", "2"};
-    if (fs::exists(killed / "checkpoint.json")) args.push_back("--resume");
-    const pid_t pid = testing_support::Spawn(args);
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-    kill(pid, SIGKILL);
-    testing_support::WaitStatus(pid);
-  }
+  testing_support::EvolveKilledAt(PDW_BINARY, ConfigFile(), killed, {40, 120, 200, 280});
   const EvolveOutcome rest = RunTo(killed, 2, fs::exists(killed / "checkpoint.json"));
   EXPECT_TRUE(rest.stop_reason == "generations") << rest.stop_reason;
-  ExpectSameRun(whole, killed);
+  ExpectSameRunAndCheckpoint(whole, killed);
 }
 
-std::string ResumeError(const fs::path& dir) {
-  std::atomic<bool> stop{false};
-  try {
-    Evolve(CmaesConfig(), {dir.string(), 1, true}, stop);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string ResumeError(const fs::path& dir) { return ResumeRefusal(CmaesConfig(), dir); }
 
 TEST(SearchCmaes, ResumeRefusesAForgedState) {
   const fs::path d = FreshDir("forged");

@@ -47,16 +47,9 @@ Config RunConfig() {
   return LoadConfig(f.string());
 }
 
-std::string WithoutWallTime(const std::string& csv) { return testing_support::WithoutLastColumn(csv); }
-
 void ExpectSameRun(const fs::path& a, const fs::path& b) {
-  EXPECT_EQ(Read(a / "individuals.csv"), Read(b / "individuals.csv"));
-  EXPECT_EQ(Read(a / "champion.json"), Read(b / "champion.json"));
+  testing_support::ExpectSameRunAndCheckpoint(a, b);
   EXPECT_EQ(Read(a / "archive.csv"), Read(b / "archive.csv"));
-  EXPECT_EQ(WithoutWallTime(Read(a / "generations.csv")), WithoutWallTime(Read(b / "generations.csv")));
-  const nlohmann::json sa = nlohmann::json::parse(Read(a / "checkpoint.json")).at("state");
-  const nlohmann::json sb = nlohmann::json::parse(Read(b / "checkpoint.json")).at("state");
-  EXPECT_EQ(sa.at("algorithm_state"), sb.at("algorithm_state"));
 }
 
 EvolveOutcome RunTo(const fs::path& dir, int workers, bool resume = false, int stop_after = -1) {

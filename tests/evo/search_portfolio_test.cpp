@@ -20,6 +20,7 @@
 
 #include "core/input_error.hpp"
 #include "evo/evolution.hpp"
+#include "evo/evolve_fixtures.hpp"
 #include "evo/run_format.hpp"
 #include "support/process.hpp"
 #include "support/run_files.hpp"
@@ -29,7 +30,9 @@ namespace fs = std::filesystem;
 namespace pdw {
 namespace {
 
+using testing_support::ExpectSameRunAndCheckpoint;
 using testing_support::ForgeCheckpoint;
+using testing_support::ResumeRefusal;
 
 // A tiny portfolio run. NOTE: CMA-ES's generations 0-2 are lambda 4 (12 bodies, the share), so
 // the GA takes over at generation 3 and runs its generations 0-4 of 8 bodies, with restarts
@@ -124,16 +127,6 @@ TEST(SearchPortfolio, HandsOverWhenCmaesHasSpentItsRestarts) {
   EXPECT_EQ(portfolio.ga_start(), 2);
 }
 
-/// The same run files (testing_support::ExpectSameRun) and the same algorithm state and champion in
-/// the checkpoint.
-void ExpectSameRun(const fs::path& a, const fs::path& b) {
-  testing_support::ExpectSameRun(a, b);
-  const nlohmann::json sa = nlohmann::json::parse(Read(a / "checkpoint.json")).at("state");
-  const nlohmann::json sb = nlohmann::json::parse(Read(b / "checkpoint.json")).at("state");
-  EXPECT_EQ(sa.at("algorithm_state"), sb.at("algorithm_state"));
-  EXPECT_EQ(sa.at("champion"), sb.at("champion"));
-}
-
 EvolveOutcome RunTo(const fs::path& dir, int workers, bool resume = false, int stop_after = -1) {
   std::atomic<bool> stop{false};
   return Evolve(PortfolioConfig(), {dir.string(), workers, resume}, stop, [&](const GenerationReport& r) {
@@ -175,7 +168,7 @@ TEST(SearchPortfolio, SameFilesWithOneAndTwoWorkers) {
   const fs::path a = FreshDir("w1"), b = FreshDir("w2");
   RunTo(a, 1);
   RunTo(b, 2);
-  ExpectSameRun(a, b);
+  ExpectSameRunAndCheckpoint(a, b);
 }
 
 TEST(SearchPortfolio, StoppedEitherSideOfTheHandOverAndResumedEqualsUninterrupted) {
@@ -186,7 +179,7 @@ TEST(SearchPortfolio, StoppedEitherSideOfTheHandOverAndResumedEqualsUninterrupte
     const fs::path split = FreshDir("split" + std::to_string(stop_after));
     EXPECT_TRUE(RunTo(split, 1, false, stop_after).interrupted);
     EXPECT_EQ(RunTo(split, 2, true).stop_reason, "generations");
-    ExpectSameRun(whole, split);
+    ExpectSameRunAndCheckpoint(whole, split);
   }
 }
 
@@ -222,12 +215,12 @@ TEST(SearchPortfolio, KilledAndResumedEqualsUninterrupted) {
     const fs::path killed = FreshDir("kill_at" + std::to_string(at));
     EXPECT_TRUE(KilledOnceAt(killed, at)) << "the run ended before its kill at generation " << at;
     EXPECT_EQ(RunTo(killed, 2, true).stop_reason, "generations");
-    ExpectSameRun(whole, killed);
+    ExpectSameRunAndCheckpoint(whole, killed);
   }
   const fs::path killed = FreshDir("kill_9");
   testing_support::EvolveKilledAt(PDW_BINARY, ConfigFile(), killed, {40, 120, 200, 280});
   EXPECT_EQ(RunTo(killed, 2, fs::exists(killed / "checkpoint.json")).stop_reason, "generations");
-  ExpectSameRun(whole, killed);
+  ExpectSameRunAndCheckpoint(whole, killed);
 }
 
 TEST(SearchPortfolio, HandsOverOnResumeWhenCmaesWasFinished) {
@@ -247,20 +240,12 @@ TEST(SearchPortfolio, HandsOverOnResumeWhenCmaesWasFinished) {
               }).interrupted);
   std::atomic<bool> go{false};
   EXPECT_EQ(Evolve(c, {split.string(), 2, true}, go).stop_reason, "generations");
-  ExpectSameRun(whole, split);
+  ExpectSameRunAndCheckpoint(whole, split);
   const nlohmann::json s = nlohmann::json::parse(Read(split / "checkpoint.json")).at("state");
   EXPECT_EQ(s.at("algorithm_state").at("portfolio").at("ga_start"), 2);
 }
 
-std::string ResumeError(const fs::path& dir) {
-  std::atomic<bool> stop{false};
-  try {
-    Evolve(PortfolioConfig(), {dir.string(), 1, true}, stop);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string ResumeError(const fs::path& dir) { return ResumeRefusal(PortfolioConfig(), dir); }
 
 TEST(SearchPortfolio, ResumeRefusesAForgedState) {
   const fs::path d = FreshDir("forged");

@@ -20,6 +20,18 @@ void ExpectSameRun(const std::filesystem::path& a, const std::filesystem::path& 
       << a << " vs " << b;
 }
 
+void ExpectSameRunAndCheckpoint(const std::filesystem::path& a, const std::filesystem::path& b) {
+  ExpectSameRun(a, b);
+  if (!std::filesystem::exists(a / "checkpoint.json") || !std::filesystem::exists(b / "checkpoint.json")) {
+    ADD_FAILURE() << a << " or " << b << " holds no checkpoint.json";
+    return;
+  }
+  const nlohmann::json sa = nlohmann::json::parse(ReadFile(a / "checkpoint.json")).at("state");
+  const nlohmann::json sb = nlohmann::json::parse(ReadFile(b / "checkpoint.json")).at("state");
+  EXPECT_EQ(sa.at("algorithm_state"), sb.at("algorithm_state")) << a << " vs " << b;
+  EXPECT_EQ(sa.at("champion"), sb.at("champion")) << a << " vs " << b;
+}
+
 void ForgeCheckpoint(const std::filesystem::path& dir, const std::function<void(nlohmann::json& state)>& forge) {
   nlohmann::json j = nlohmann::json::parse(ReadFile(dir / "checkpoint.json"));
   forge(j["state"]);

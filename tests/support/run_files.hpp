@@ -54,6 +54,10 @@ inline std::vector<std::string> Listing(const std::filesystem::path& dir) {
 /// config.yaml, and the same generations.csv but for its wall_time column.
 void ExpectSameRun(const std::filesystem::path& a, const std::filesystem::path& b);
 
+/// ExpectSameRun, and the same algorithm state and champion in the two runs' checkpoints: what a
+/// resumed search must hold beyond its files.
+void ExpectSameRunAndCheckpoint(const std::filesystem::path& a, const std::filesystem::path& b);
+
 /// Rewrites the state of `dir`'s checkpoint.json through `forge` and gives it the checksum that
 /// matches the forgery, so a resume meets the forged state itself rather than a damaged file.
 void ForgeCheckpoint(const std::filesystem::path& dir, const std::function<void(nlohmann::json& state)>& forge);
