@@ -19,15 +19,22 @@ namespace {
 
 using nlohmann::json;
 
+// The last evaluated generation and, under `key`, what the algorithm keeps beyond it: the layout of
+// every algorithm's state.
+json PopulationAnd(const RunState& state, const char* key) {
+  json pop = json::array();
+  for (const Individual& ind : state.population) pop.push_back(IndividualToJson(ind));
+  return {{"population", pop}, {key, state.search_state}};
+}
+
 // ---- the GA: its whole state is the evaluated population of the last generation ----
 
 json GaSave(const RunState& state) {
-  json pop = json::array();
-  for (const Individual& ind : state.population) pop.push_back(IndividualToJson(ind));
+  json j = PopulationAnd(state, "ga");
   // NOTE: the restart memory (evolution.restart_stall) only when there is one, so a GA run without
   // restarts writes the checkpoint it always has.
-  if (state.search_state.is_null()) return {{"population", pop}};
-  return {{"population", pop}, {"ga", state.search_state}};
+  if (state.search_state.is_null()) j.erase("ga");
+  return j;
 }
 
 void GaLoad(const json& j, const Config& config, const std::string& source, RunState& state) {
@@ -69,11 +76,7 @@ constexpr AlgorithmCodec kGa{"ga", 1, true, GaSave, GaLoad};
 
 // ---- CMA-ES: the last evaluated generation, and the distribution with its restarts ----
 
-json CmaesSave(const RunState& state) {
-  json pop = json::array();
-  for (const Individual& ind : state.population) pop.push_back(IndividualToJson(ind));
-  return {{"population", pop}, {"cmaes", state.search_state}};
-}
+json CmaesSave(const RunState& state) { return PopulationAnd(state, "cmaes"); }
 
 // Reads a generation of run-on ids (ids [next_id - n, next_id), in order, as CMA-ES's and the
 // portfolio's generations of changing size hold); with `samples`, every one a CMA-ES sample whose
@@ -121,11 +124,7 @@ constexpr AlgorithmCodec kCmaes{"cmaes", 1, false, CmaesSave, CmaesLoad};
 
 // ---- MAP-Elites: the last evaluated batch, and the archive ----
 
-json MapElitesSave(const RunState& state) {
-  json pop = json::array();
-  for (const Individual& ind : state.population) pop.push_back(IndividualToJson(ind));
-  return {{"population", pop}, {"map_elites", state.search_state}};
-}
+json MapElitesSave(const RunState& state) { return PopulationAnd(state, "map_elites"); }
 
 void MapElitesLoad(const json& j, const Config& config, const std::string& source, RunState& state) {
   const std::string key = "state.algorithm_state";
@@ -160,11 +159,7 @@ constexpr AlgorithmCodec kMapElites{"map_elites", 1, true, MapElitesSave, MapEli
 
 // ---- the portfolio: the last evaluated generation, and CMA-ES's state or, after the hand-over, the GA's ----
 
-json PortfolioSave(const RunState& state) {
-  json pop = json::array();
-  for (const Individual& ind : state.population) pop.push_back(IndividualToJson(ind));
-  return {{"population", pop}, {"portfolio", state.search_state}};
-}
+json PortfolioSave(const RunState& state) { return PopulationAnd(state, "portfolio"); }
 
 void PortfolioLoad(const json& j, const Config& config, const std::string& source, RunState& state) {
   const std::string key = "state.algorithm_state";
