@@ -248,7 +248,7 @@ class ValidateVisitor {
 struct EmitVisitor {
   YAML::Emitter& y;
   std::string omit;
-  std::string omit_key;  // a key left out wherever it appears (its field names are unique)
+  std::vector<std::string> omit_keys;  // keys left out wherever they appear (field names are unique)
   int omitting = 0;  // depth inside an omitted section (0: writing)
   void Section(const char* name) {
     if (omitting > 0 || name == omit) {
@@ -266,7 +266,9 @@ struct EmitVisitor {
   }
   template <typename T>
   void Put(const char* k, const T& x) {
-    if (omitting == 0 && k != omit_key) y << YAML::Key << k << YAML::Value << x;
+    if (omitting == 0 && std::find(omit_keys.begin(), omit_keys.end(), k) == omit_keys.end()) {
+      y << YAML::Key << k << YAML::Value << x;
+    }
   }
   void Number(const char* k, double& x, Range, const char*) { Put(k, x); }
   void Integer(const char* k, int& x, int, int) { Put(k, x); }
@@ -496,10 +498,13 @@ std::string ToYaml(const Config& c) {
   y << YAML::BeginMap;
   // A default evaluation section is not written: the config.yaml of a run without noise stays as
   // it was before the section existed.
-  // NOTE: so is a default evolution.portfolio_cmaes_bodies (newer than the runs of earlier
-  // sessions, which a resume would otherwise refuse as written in an older layout).
-  EmitVisitor writer{y, c.evaluation == EvaluationDef{} ? "evaluation" : "",
-                     c.evolution.portfolio_cmaes_bodies == EvolutionDef{}.portfolio_cmaes_bodies ? "portfolio_cmaes_bodies" : ""};
+  // NOTE: so are keys newer than the runs of earlier sessions, at their defaults
+  // (evolution.portfolio_cmaes_bodies, evolution.refine_top): a resume would otherwise refuse those
+  // runs as written in an older layout.
+  EmitVisitor writer{y, c.evaluation == EvaluationDef{} ? "evaluation" : "", {}};
+  const EvolutionDef defaults;
+  if (c.evolution.portfolio_cmaes_bodies == defaults.portfolio_cmaes_bodies) writer.omit_keys.push_back("portfolio_cmaes_bodies");
+  if (c.evolution.refine_top == defaults.refine_top) writer.omit_keys.push_back("refine_top");
   Config copy = c;  // the visitor takes fields by reference; writing never changes them
   VisitConfigFields(copy, writer);
   y << YAML::Key << "genes" << YAML::Value << YAML::BeginMap;

@@ -230,6 +230,9 @@ struct EvolutionDef {
   /// the refined genome replaces it when it scores a higher fitness.
   bool refine_launch = false;          ///< refine the launch of bodies that take a few steps (default off)
   int refine_evaluations = 30;         ///< the optimiser's budget of short simulations per body (range [4, 10000])
+  /// Of a batch's qualifying bodies only the refine_top fittest are refined (ties: the earlier in the
+  /// population), so that the refinement's cost is a few bodies a generation, not every faller.
+  int refine_top = 0;                  ///< bodies refined per batch (range [0, 1000000]; 0: every qualifying body)
   /// GA restarts (docs/search.md, "GA restarts"): when the best fitness of the GA's current
   /// population line has not risen by 1% for this many generations and none of its bodies has lived
   /// to the timer, the next generation is drawn afresh, uniformly within the ranges; the champion

@@ -115,6 +115,7 @@ void VisitConfigFields(Config& c, Visitor& v) {
   v.Integer("portfolio_cmaes_bodies", c.evolution.portfolio_cmaes_bodies, 1, 1000000000);
   v.Bool("refine_launch", c.evolution.refine_launch);
   v.Integer("refine_evaluations", c.evolution.refine_evaluations, 4, 10000);
+  v.Integer("refine_top", c.evolution.refine_top, 0, 1000000);
   v.Integer("restart_stall", c.evolution.restart_stall, 0, 1000000);
   v.Integer("islands", c.evolution.islands, 1, 64);
   v.Integer("certify_top", c.evolution.certify_top, 0, 1000);

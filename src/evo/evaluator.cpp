@@ -60,18 +60,19 @@ bool ThreadBackend::RunTrials(const TrialBatch& batch, std::span<std::string> ou
 
 namespace {
 
-/// evolution.refine_launch for the bodies `todo` of `pop` just evaluated: the qualifying ones get
-/// their launch refined (one batch of trials), and each refined genome is evaluated (one batch of
-/// evaluations); a refined genome that scores higher replaces the individual's genome and result.
+/// evolution.refine_launch for the bodies `todo` of `pop` just evaluated: the qualifying ones (the
+/// refine_top fittest of them) get their launch refined (one batch of trials), and each refined
+/// genome is evaluated (one batch of evaluations); a refined genome that scores higher replaces the
+/// individual's genome and result.
 bool RefineLaunches(Population& pop, const std::vector<std::size_t>& todo, const Config& config,
                     EvaluationBackend& backend, const std::atomic<bool>& stop, EvaluationCounts& counts) {
+  std::vector<const Evaluation*> evaluated;
+  for (std::size_t i : todo) evaluated.push_back(&pop[i].result);
   std::vector<std::size_t> chosen;
   std::vector<Genome> genomes;
-  for (std::size_t i : todo) {
-    if (QualifiesForRefinement(pop[i].result)) {
-      chosen.push_back(i);
-      genomes.push_back(pop[i].genome);
-    }
+  for (std::size_t k : ChooseForRefinement(evaluated, config.evolution.refine_top)) {
+    chosen.push_back(todo[k]);
+    genomes.push_back(pop[todo[k]].genome);
   }
   if (chosen.empty()) return true;
   const TrialBatch batch{kRefineLaunchTrials, EncodeRefineContext(config, genomes), static_cast<int>(chosen.size())};

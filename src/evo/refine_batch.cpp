@@ -1,5 +1,6 @@
 #include "evo/refine_batch.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -10,6 +11,21 @@ namespace pdw {
 
 bool QualifiesForRefinement(const Evaluation& e) {
   return e.limit_cycle.crossings >= 2 && IsFall(e.death) && !IsNumericalFailure(e.death);
+}
+
+std::vector<std::size_t> ChooseForRefinement(const std::vector<const Evaluation*>& results, int top) {
+  std::vector<std::size_t> chosen;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (QualifiesForRefinement(*results[i])) chosen.push_back(i);
+  }
+  if (top > 0 && chosen.size() > static_cast<std::size_t>(top)) {
+    // stable: of equal fitness the earlier body stays first, whatever the sort's implementation.
+    std::stable_sort(chosen.begin(), chosen.end(),
+                     [&](std::size_t a, std::size_t b) { return results[a]->fitness > results[b]->fitness; });
+    chosen.resize(static_cast<std::size_t>(top));
+    std::sort(chosen.begin(), chosen.end());
+  }
+  return chosen;
 }
 
 namespace {

@@ -25,6 +25,10 @@ inline constexpr const char* kRefineLaunchTrials = "refine_launch";
 /// are left as they are.
 bool QualifiesForRefinement(const Evaluation& e);
 
+/// The bodies of `results` (indices into it) that are refined: those that qualify, and when `top`
+/// is positive only the `top` fittest of them (equal fitness: the lower index first), in index order.
+std::vector<std::size_t> ChooseForRefinement(const std::vector<const Evaluation*>& results, int top);
+
 /// What one refinement found.
 struct RefineOutcome {
   Genome genome;             ///< the genome with its refined launch genes (the input's when nothing was better)

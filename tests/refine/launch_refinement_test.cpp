@@ -10,6 +10,7 @@
 #include <cstring>
 #include <vector>
 
+#include "core/config.hpp"
 #include "evo/evaluator.hpp"
 #include "sim/evaluate.hpp"
 #include "sim/sim_fixtures.hpp"
@@ -153,6 +154,70 @@ TEST(LaunchRefinement, OnTheEvaluatorWritesBackOrdinaryGenomesTheSameForAnyNumbe
     EXPECT_EQ(runs[0][i].genome, runs[1][i].genome) << i;
     EXPECT_TRUE(SameBits(runs[0][i].result, runs[1][i].result)) << i;
   }
+}
+
+/// A fallen body after `crossings` touchdowns of foot A, or one alive at the timer.
+Evaluation Fallen(double fitness, int crossings, DeathReason death = DeathReason::kTorsoContact) {
+  Evaluation e;
+  e.fitness = fitness;
+  e.limit_cycle.crossings = crossings;
+  e.death = death;
+  return e;
+}
+
+TEST(LaunchRefinement, RefineTopChoosesTheFittestQualifyingBodiesInPopulationOrder) {
+  const std::vector<Evaluation> e{
+      Fallen(5, 3),                          // 0
+      Fallen(9, 1),                          // 1: one touchdown, no return to judge
+      Fallen(7, 4),                          // 2
+      Fallen(99, 6, DeathReason::kTimeout),  // 3: alive at the timer
+      Fallen(7, 2),                          // 4: ties with 2, which comes first
+      Fallen(2, 2),                          // 5
+      Fallen(50, 5, DeathReason::kNonFinite),  // 6: a numerical failure
+  };
+  std::vector<const Evaluation*> results;
+  for (const Evaluation& x : e) results.push_back(&x);
+  using V = std::vector<std::size_t>;
+  EXPECT_EQ(ChooseForRefinement(results, 0), (V{0, 2, 4, 5}));  // 0: every qualifying body
+  EXPECT_EQ(ChooseForRefinement(results, 1), (V{2}));
+  EXPECT_EQ(ChooseForRefinement(results, 2), (V{2, 4}));
+  EXPECT_EQ(ChooseForRefinement(results, 3), (V{0, 2, 4}));
+  EXPECT_EQ(ChooseForRefinement(results, 4), (V{0, 2, 4, 5}));
+  EXPECT_EQ(ChooseForRefinement(results, 100), (V{0, 2, 4, 5}));
+  EXPECT_TRUE(ChooseForRefinement({}, 3).empty());
+}
+
+TEST(LaunchRefinement, RefineTopRefinesOnlyThatManyBodiesOfAPopulation) {
+  RegisterLaunchRefinement();
+  Config c = World();
+  c.evolution.refine_launch = true;
+  c.evolution.refine_top = 1;
+  const Population start = OffCyclePopulation(c);
+  std::vector<const Evaluation*> results;
+  std::vector<Evaluation> own;
+  for (const Individual& ind : start) own.push_back(Evaluate(ind.genome, c));
+  for (const Evaluation& x : own) results.push_back(&x);
+  const std::vector<std::size_t> fittest = ChooseForRefinement(results, 1);
+  ASSERT_EQ(fittest.size(), 1u);
+  ASSERT_GT(ChooseForRefinement(results, 0).size(), 1u) << "the test needs more than one qualifying body";
+  Population pop = start;
+  EvaluationCounts counts;
+  std::atomic<bool> stop{false};
+  ASSERT_TRUE(EvaluatePopulation(pop, {}, c, 2, stop, counts));
+  EXPECT_EQ(counts.refined, 1);
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    if (i != fittest[0]) {
+      EXPECT_EQ(pop[i].genome, start[i].genome) << i << " was refined";
+    }
+  }
+}
+
+TEST(LaunchRefinement, RefineTopIsLeftOutOfConfigYamlAtItsDefault) {
+  Config c = World();
+  EXPECT_EQ(ToYaml(c).find("refine_top"), std::string::npos);
+  c.evolution.refine_top = 4;
+  EXPECT_NE(ToYaml(c).find("refine_top: 4"), std::string::npos);
+  EXPECT_EQ(ParseConfig(ToYaml(c), "c.yaml").evolution.refine_top, 4);
 }
 
 }  // namespace
