@@ -4,17 +4,17 @@
 # body. The search is the portfolio (docs/search.md, "The portfolio: CMA-ES, then the GA"): CMA-ES
 # with BIPOP restarts (sigma0 0.3) for the first 4,096 bodies, then the paper's GA (P = 128,
 # restart_stall 15: a line whose best has not risen 1% in 15 generations, none of its bodies alive at
-# the timer, is drawn afresh) for the rest of a budget of 15,360 bodies, on the staged fitness (eq. 1
-# until a body walks a cycle, then times 1 + class steps x its cycle's reward). The first certified
-# gait ends the run (stop_certified: after each generation its new walker closest to a cycle is
-# analysed, and a certified one is the champion); otherwise the certified champion at the end
-# (certify_top 8 of the fittest ever, then the hall of the run's 8 walkers closest to a cycle,
-# certify_hall 8). Measured (docs/search.md, "Measured on the quick job: the portfolio (session 8)"):
-# seeds 1 to 5 all end on a certified walker, period 1 (seed 1: max |multiplier| 0.857 and 2: 0.834
-# by CMA-ES; 3: 0.793 and 4, the demo's: 0.821 by the GA; 5: 0.934 by CMA-ES), at 33 to 123 s of CPU,
-# so under about 1 minute of wall time on 2 idle cores (the certification runs on one thread).
-# 4,096 was chosen on these seeds: on seeds 6 to 10 it certifies 2 of 5 (9 and 10, by the GA), on the
-# fresh seeds 11 to 15 none (the GA alone: 1), so 7 of 15 against the GA alone's 6.
+# the timer, is drawn afresh) for the rest of a budget of 25,600 bodies (the paper's 256 x 100), on
+# the staged fitness (eq. 1 until a body walks a cycle, then times 1 + class steps x its cycle's
+# reward). The first certified gait ends the run (stop_certified: after each generation its new
+# walker closest to a cycle is analysed, and a certified one is the champion); otherwise the
+# certified champion at the end (certify_top 8 of the fittest ever, then the hall of the run's 8
+# walkers closest to a cycle, certify_hall 8). Measured (docs/search.md, "Measured on the quick job:
+# the budget (session 9)"): seeds 1 to 5 all end on a certified walker, period 1 (seed 1: max
+# |multiplier| 0.857 and 2: 0.834 by CMA-ES; 3: 0.793 and 4, the demo's: 0.821 by the GA; 5: 0.934
+# by CMA-ES), within their first 15,360 bodies; over seeds 1 to 15, 9 of 15 (with 15,360 bodies,
+# session 8's budget, 7). A seed that finds no walker spends the whole budget: at most 107 s of wall
+# time on 2 idle cores (seed 7, --workers 2), so the evolution stays within 2 minutes.
 world:
   slope_deg: 5
   feet: true
@@ -33,7 +33,7 @@ evolution:
   population: 128
   # A ceiling that the budget (max_evaluations) always meets first: CMA-ES's generations are 13 bodies.
   generations: 100000
-  max_evaluations: 15360
+  max_evaluations: 25600
   seed: 1
   mutation_scale: mixed
   restart_stall: 15

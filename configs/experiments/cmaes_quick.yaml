@@ -1,5 +1,5 @@
-# The quick job's world and budget (configs/quick.yaml: 15,360 bodies, the staged fitness, certify_top 8,
-# certify_hall 8, stop_certified) searched by CMA-ES with BIPOP restarts instead of the GA (docs/search.md,
+# The quick job's world and session 8's budget (configs/quick.yaml had 15,360 bodies; the staged
+# fitness, certify_top 8, certify_hall 8, stop_certified) searched by CMA-ES with BIPOP restarts instead of the GA (docs/search.md,
 # "Measured on the quick job: other searches on its budget, and stopping on a certified gait (session 7)").
 # A CMA-ES generation is lambda = 4 + floor(3 ln n) = 13 bodies for the n genes evolved here, so
 # generations is only a ceiling that the budget (max_evaluations) always meets first. Measured on 5

@@ -1,6 +1,6 @@
 # The quick job's GA alone, as configs/quick.yaml was until session 8 (docs/search.md, "Measured on
-# the quick job: the portfolio (session 8)"): the quick world and budget (15,360 bodies), the paper's
-# GA with P = 128 for 120 generations on the staged fitness, restart_stall 15, certify_top 8,
+# the quick job: the portfolio (session 8)"): the quick world and session 8's budget (15,360
+# bodies), the paper's GA with P = 128 for 120 generations on the staged fitness, restart_stall 15, certify_top 8,
 # certify_hall 8 and stop_certified. Measured on seeds 1 to 5: 3 certified walkers (seeds 3, 4, 5),
 # 50 to 100 s of CPU; on seeds 6 to 10: 2 (9, 10). The GA part of the portfolio is this run.
 world:
