@@ -7,10 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstring>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "core/config.hpp"
+#include "core/input_error.hpp"
 #include "evo/evaluator.hpp"
 #include "sim/evaluate.hpp"
 #include "sim/sim_fixtures.hpp"
@@ -187,29 +192,80 @@ TEST(LaunchRefinement, RefineTopChoosesTheFittestQualifyingBodiesInPopulationOrd
   EXPECT_TRUE(ChooseForRefinement({}, 3).empty());
 }
 
-TEST(LaunchRefinement, RefineTopRefinesOnlyThatManyBodiesOfAPopulation) {
+/// Threads that also keep the genomes of every refinement batch they are handed.
+class RecordingBackend final : public EvaluationBackend {
+ public:
+  bool EvaluateAll(std::span<const Config> configs, std::span<const EvaluationTask> tasks,
+                   std::span<Evaluation> results, const std::atomic<bool>& stop) override {
+    return threads_.EvaluateAll(configs, tasks, results, stop);
+  }
+  bool RunTrials(const TrialBatch& batch, std::span<std::string> out, const std::atomic<bool>& stop) override {
+    Config c;
+    std::vector<Genome> genomes;
+    DecodeRefineContext(batch.context, c, genomes);
+    refined.insert(refined.end(), genomes.begin(), genomes.end());
+    return threads_.RunTrials(batch, out, stop);
+  }
+  std::string Describe() const override { return "recording"; }
+  std::vector<Genome> refined;
+
+ private:
+  ThreadBackend threads_{2};
+};
+
+TEST(LaunchRefinement, RefineTopRefinesTheFittestOfTheBodiesJustEvaluated) {
   RegisterLaunchRefinement();
   Config c = World();
   c.evolution.refine_launch = true;
   c.evolution.refine_top = 1;
-  const Population start = OffCyclePopulation(c);
-  std::vector<const Evaluation*> results;
+  Population start = OffCyclePopulation(c);
   std::vector<Evaluation> own;
   for (const Individual& ind : start) own.push_back(Evaluate(ind.genome, c));
-  for (const Evaluation& x : own) results.push_back(&x);
-  const std::vector<std::size_t> fittest = ChooseForRefinement(results, 1);
-  ASSERT_EQ(fittest.size(), 1u);
-  ASSERT_GT(ChooseForRefinement(results, 0).size(), 1u) << "the test needs more than one qualifying body";
-  Population pop = start;
-  EvaluationCounts counts;
-  std::atomic<bool> stop{false};
-  ASSERT_TRUE(EvaluatePopulation(pop, {}, c, 2, stop, counts));
-  EXPECT_EQ(counts.refined, 1);
-  for (std::size_t i = 0; i < pop.size(); ++i) {
-    if (i != fittest[0]) {
-      EXPECT_EQ(pop[i].genome, start[i].genome) << i << " was refined";
+  std::vector<const Evaluation*> all;
+  for (const Evaluation& x : own) all.push_back(&x);
+  ASSERT_GE(ChooseForRefinement(all, 0).size(), 3u) << "the test needs three qualifying bodies";
+  // The fittest qualifying body moved to the front and made known: the bodies evaluated now are
+  // slots 1 to 5, so a choice read as a slot of the population rather than of those just evaluated
+  // names another body.
+  const std::size_t first = ChooseForRefinement(all, 1).at(0);
+  std::rotate(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(first),
+              start.begin() + static_cast<std::ptrdiff_t>(first) + 1);
+  std::rotate(own.begin(), own.begin() + static_cast<std::ptrdiff_t>(first),
+              own.begin() + static_cast<std::ptrdiff_t>(first) + 1);
+  const std::size_t fittest = 0;
+  Population known{start[fittest]};
+  known[0].result = own[fittest];
+  known[0].evaluated = true;
+  std::vector<const Evaluation*> rest;
+  std::size_t expected = start.size();  // the fittest qualifying body of the others
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    if (i == fittest) continue;
+    rest.push_back(&own[i]);
+    if (QualifiesForRefinement(own[i]) &&
+        (expected == start.size() || own[i].fitness > own[expected].fitness)) {
+      expected = i;
     }
   }
+  Population pop = start;
+  RecordingBackend backend;
+  EvaluationCounts counts;
+  std::atomic<bool> stop{false};
+  ASSERT_TRUE(EvaluatePopulation(pop, known, c, backend, stop, counts));
+  EXPECT_EQ(counts.reused, 1);
+  EXPECT_EQ(counts.refined, 1);
+  ASSERT_EQ(backend.refined.size(), 1u);
+  EXPECT_EQ(backend.refined[0], start[expected].genome) << "refined another body than the fittest new one";
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    if (i != expected) {
+      EXPECT_EQ(pop[i].genome, start[i].genome) << i << " changed";
+    }
+  }
+  // With refine_top 0 every qualifying body evaluated now is refined.
+  c.evolution.refine_top = 0;
+  RecordingBackend every;
+  Population again = start;
+  ASSERT_TRUE(EvaluatePopulation(again, known, c, every, stop, counts));
+  EXPECT_EQ(every.refined.size(), ChooseForRefinement(rest, 0).size());
 }
 
 TEST(LaunchRefinement, RefineTopIsLeftOutOfConfigYamlAtItsDefault) {
@@ -218,6 +274,14 @@ TEST(LaunchRefinement, RefineTopIsLeftOutOfConfigYamlAtItsDefault) {
   c.evolution.refine_top = 4;
   EXPECT_NE(ToYaml(c).find("refine_top: 4"), std::string::npos);
   EXPECT_EQ(ParseConfig(ToYaml(c), "c.yaml").evolution.refine_top, 4);
+  try {
+    ParseConfig("evolution:\n  refine_launch: true\n  refine_top: -1\n", "c.yaml");
+    ADD_FAILURE() << "refine_top -1 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("c.yaml:3: evolution.refine_top: -1 is out of range [0, 1000000]"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
