@@ -35,11 +35,8 @@ struct EvolveArgs {
 void PrintProgress(const GenerationReport& r, bool terminal) {
   const double rate = r.wall_time > 0 ? r.counts.evaluated / r.wall_time : 0.0;
   const int done = r.generation + 1;
-  // The part of the run done: of its generations or, when the budget ends it sooner (CMA-ES's
-  // small generations, the portfolio), of its bodies.
-  double part = static_cast<double>(done) / r.generations;
-  if (r.max_bodies > 0) part = std::max(part, std::min(1.0, static_cast<double>(r.bodies) / r.max_bodies));
-  const double left = part > 0 ? r.elapsed * (1.0 - part) / part : 0.0;
+  const double part = RunPartDone(r, done, r.bodies);
+  const double left = SecondsLeft(r);
   if (terminal) {
     const int width = 30;
     const int filled = static_cast<int>(width * part);

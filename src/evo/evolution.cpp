@@ -12,6 +12,18 @@
 
 namespace pdw {
 
+double RunPartDone(const GenerationReport& r, int generations_done, std::int64_t bodies) {
+  double part = r.generations > 0 ? static_cast<double>(generations_done) / r.generations : 0.0;
+  if (r.max_bodies > 0) part = std::max(part, static_cast<double>(bodies) / static_cast<double>(r.max_bodies));
+  return std::min(1.0, part);
+}
+
+double SecondsLeft(const GenerationReport& r) {
+  const double part = RunPartDone(r, r.generation + 1, r.bodies);
+  const double here = part - RunPartDone(r, r.first_generation, r.first_bodies);
+  return here > 0 ? r.elapsed * (1.0 - part) / here : 0.0;
+}
+
 EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, EvaluationBackend& backend,
                      const std::atomic<bool>& stop, const EvolveHooks& hooks) {
   ValidateForSearch(config);  // before the run directory is touched
@@ -35,6 +47,8 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
   if (hooks.on_start) hooks.on_start();
   const EvolutionDef& e = config.evolution;
   std::vector<Genome> refused;  // bodies stop_certified's analysis refused in this process
+  const int first_generation = state.generation + 1;
+  const std::int64_t first_bodies = state.next_id;
   while (true) {
     const int g = state.generation + 1;
     const auto gen_start = Clock::now();
@@ -122,7 +136,8 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
     for (const RunFile& f : search->Files()) WriteFileAtomically(options.out_dir + "/" + f.name, f.text);
     if (hooks.on_generation) {
       hooks.on_generation({g, e.generations, counts, summary.wall_time, elapsed, best->result.fitness, most_steps,
-                           state.champion->result.fitness, state.next_id, e.max_evaluations});
+                           state.champion->result.fitness, state.next_id, e.max_evaluations, first_generation,
+                           first_bodies});
     }
     if (state.finished) {
       out.stop_reason = state.stop_reason;

@@ -29,7 +29,18 @@ struct GenerationReport {
   double champion_fitness = 0;  ///< best so far
   std::int64_t bodies = 0;      ///< bodies asked for so far, this generation's included (next_id)
   std::int64_t max_bodies = 0;  ///< the budget, evolution.max_evaluations (0: none)
+  int first_generation = 0;     ///< the first generation this process ran (after a resume: the checkpoint's next)
+  std::int64_t first_bodies = 0;  ///< bodies asked for before this process started
 };
+
+/// The part of the run done after `generations_done` generations and `bodies` bodies, in [0, 1]:
+/// of its generations or, when the budget ends it sooner (CMA-ES's small generations, the
+/// portfolio), of its bodies.
+double RunPartDone(const GenerationReport& r, int generations_done, std::int64_t bodies);
+
+/// The seconds the run has left at report `r`, from this process's pace: its elapsed time over the
+/// part of the run it did itself (a resumed run's earlier part took time this process did not see).
+double SecondsLeft(const GenerationReport& r);
 
 struct EvolveOutcome {
   bool interrupted = false;     ///< stopped by the stop flag; the run can be resumed

@@ -4,9 +4,12 @@
 
 #include <unistd.h>
 
+#include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "core/input_error.hpp"
 #include "support/process.hpp"
@@ -95,6 +98,62 @@ TEST(Evolution, InterruptedAndResumedEqualsUninterrupted) {
   const std::string before = ReadFile(split / "individuals.csv");
   EXPECT_TRUE(RunTo(split, 1, true).already_finished);
   EXPECT_EQ(ReadFile(split / "individuals.csv"), before);
+}
+
+TEST(Evolution, AResumedRunReportsWhereThisProcessStarted) {
+  const fs::path dir = FreshDir("report_start");
+  std::atomic<bool> stop{false};
+  std::int64_t bodies_at_stop = -1;
+  Evolve(Small(), {dir.string(), 1, false}, stop, [&](const GenerationReport& r) {
+    EXPECT_EQ(r.first_generation, 0);
+    EXPECT_EQ(r.first_bodies, 0);
+    if (r.generation == 2) {
+      bodies_at_stop = r.bodies;
+      stop = true;
+    }
+  });
+  ASSERT_GT(bodies_at_stop, 0);
+  std::atomic<bool> go{false};
+  std::vector<GenerationReport> reports;
+  Evolve(Small(), {dir.string(), 1, true}, go, [&](const GenerationReport& r) { reports.push_back(r); });
+  ASSERT_FALSE(reports.empty());
+  EXPECT_EQ(reports.front().generation, 3);
+  for (const GenerationReport& r : reports) {
+    EXPECT_EQ(r.first_generation, 3);
+    EXPECT_EQ(r.first_bodies, bodies_at_stop);
+  }
+}
+
+GenerationReport Report(int generation, int generations, double elapsed, int first_generation = 0) {
+  GenerationReport r;
+  r.generation = generation;
+  r.generations = generations;
+  r.elapsed = elapsed;
+  r.first_generation = first_generation;
+  return r;
+}
+
+TEST(Evolution, SecondsLeftComesFromThePartThisProcessDid) {
+  // Half of 10 generations in 10 s: 10 s left.
+  EXPECT_NEAR(SecondsLeft(Report(4, 10, 10.0)), 10.0, 1e-9);
+  // Resumed after generation 4: generations 5 to 7 took 6 s, 2 s each, and 2 are left.
+  EXPECT_NEAR(SecondsLeft(Report(7, 10, 6.0, 5)), 4.0, 1e-9);
+  // The last generation: nothing left.
+  EXPECT_DOUBLE_EQ(SecondsLeft(Report(9, 10, 6.0, 5)), 0.0);
+  // The budget ends the run first: a quarter of 1,000 bodies in 5 s, 15 s left; resumed at 200
+  // bodies, the 50 bodies of this process took the 5 s, so 75 s are left.
+  GenerationReport b = Report(2, 100000, 5.0);
+  b.bodies = 250;
+  b.max_bodies = 1000;
+  EXPECT_DOUBLE_EQ(RunPartDone(b, 3, 250), 0.25);
+  EXPECT_NEAR(SecondsLeft(b), 15.0, 1e-9);
+  b.first_generation = 2;
+  b.first_bodies = 200;
+  EXPECT_NEAR(SecondsLeft(b), 75.0, 1e-9);
+  // Past the budget (the last generation overshoots it) the part is 1, never more.
+  b.bodies = 1013;
+  EXPECT_DOUBLE_EQ(RunPartDone(b, 3, b.bodies), 1.0);
+  EXPECT_DOUBLE_EQ(SecondsLeft(b), 0.0);
 }
 
 TEST(Evolution, KilledAtAnyMomentResumesToTheSameRun) {
