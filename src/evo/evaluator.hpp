@@ -94,9 +94,10 @@ struct EvaluationCounts {
 /// simulate` shows) and K noisy lives keyed by its id, whose aggregate is the result's fitness
 /// (docs/search.md, "Noise in evolution").
 /// With evolution.refine_launch, each body just evaluated that QualifiesForRefinement
-/// (evo/refine_batch.hpp; only the evolution.refine_top fittest of them when it is set) has its launch refined on `backend` (the kind must be registered:
-/// RegisterLaunchRefinement); where the refined genome scores a higher fitness it replaces the
-/// individual's genome and result (a duplicate of it gets both).
+/// (evo/refine_batch.hpp; only the evolution.refine_top fittest of them when it is set) has its
+/// launch refined on `backend` (the kind must be registered: RegisterLaunchRefinement); where the
+/// refined genome scores a higher fitness it replaces the individual's genome and result (a
+/// duplicate of it gets both).
 /// Returns false, leaving the individuals that needed a simulation without a result, if `stop`
 /// became true (Ctrl-C) or a peer stopped.
 bool EvaluatePopulation(Population& pop, const Population& known, const Config& config,
