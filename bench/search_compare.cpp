@@ -78,7 +78,7 @@ double CertifiedStepsOf(const Row& r, double scale) {
   e.limit_cycle.period = r.period;
   const int index = r.period == 1 ? 0 : r.period == 2 ? 1 : r.period == 4 ? 2 : -1;
   if (index >= 0) e.limit_cycle.return_error[static_cast<std::size_t>(index)] = r.error;
-  return CertifiedSteps(e, scale);
+  return CertifiedSteps(e, scale, TargetGait::kAny);
 }
 
 std::string Csv(double v) {

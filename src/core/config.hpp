@@ -31,6 +31,13 @@ enum class FitnessFunction {
   kStaged,
 };
 
+/// Which gait's steps the cycle fitnesses (certified_steps, staged) and a run's certification credit.
+enum class TargetGait {
+  kAny,   ///< "any": the steps of the body's own class, walk or run (the class rule of sim/gait.hpp)
+  kWalk,  ///< "walk": only a body of class walk has steps; a runner counts as a body without a cycle
+  kRun,   ///< "run": only a body of class run has steps
+};
+
 /// What a mutation's +-M is a fraction of.
 enum class MutationScale {
   kValue,  ///< "value": of the gene's value (the paper)
@@ -58,6 +65,7 @@ enum class CmaesRestarts {
 constexpr std::array<std::string_view, 5> EnumNames(FitnessFunction) {
   return {"walking", "running", "cycle", "certified_steps", "staged"};
 }
+constexpr std::array<std::string_view, 3> EnumNames(TargetGait) { return {"any", "walk", "run"}; }
 constexpr std::array<std::string_view, 3> EnumNames(MutationScale) { return {"value", "range", "mixed"}; }
 constexpr std::array<std::string_view, 4> EnumNames(SearchAlgorithm) {
   return {"ga", "cmaes", "map_elites", "portfolio"};
@@ -157,6 +165,7 @@ struct FitnessDef {
   double froude_floor = 1e-3;          ///< |Fr - Fr0| below this is taken as this (range [1e-09, 1])
   double cycle_scale = 0.02;           ///< cycle: the return error at which the reward is ln 2 (range [1e-06, 10])
   double certified_scale = 0.02;       ///< certified_steps, staged: the return error at which a step counts half (range [1e-06, 10])
+  TargetGait target_gait = TargetGait::kAny;  ///< any | walk | run: whose class steps count (certified_steps, staged, certification)
   bool operator==(const FitnessDef&) const = default;
 };
 

@@ -85,6 +85,7 @@ void VisitConfigFields(Config& c, Visitor& v) {
   v.Number("froude_floor", c.fitness.froude_floor, {1e-9, 1.0}, "");
   v.Number("cycle_scale", c.fitness.cycle_scale, {1e-6, 10.0}, "");
   v.Number("certified_scale", c.fitness.certified_scale, {1e-6, 10.0}, "");
+  v.Choice("target_gait", c.fitness.target_gait);
   v.EndSection();
 
   v.Section("evolution");

@@ -61,7 +61,7 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
     }
     search->Tell(pop, g);
     state.search_state = search->SaveState();
-    if (e.certify_hall > 0) UpdateHall(state.hall, pop, g, e.certify_hall);
+    if (e.certify_hall > 0) UpdateHall(state.hall, pop, g, e.certify_hall, config.fitness.target_gait);
     // The champion: highest fitness ever; the earliest wins a tie.
     for (const Individual& ind : pop) {
       if (!state.champion || ind.result.fitness > state.champion->result.fitness) {
@@ -93,7 +93,7 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
     // certifying redoes the generation and the analysis to the same bits.
     bool certified_now = false;
     if (state.stop_reason.empty() && e.stop_certified && hooks.certify) {
-      if (const Individual* c = StopCandidate(state.population)) {
+      if (const Individual* c = StopCandidate(state.population, config.fitness.target_gait)) {
         if (hooks.certify(*c)) {
           state.champion = *c;
           state.champion_generation = g;
@@ -111,7 +111,7 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
       // NOTE: before the last generation is written, so the final checkpoint and champion.json
       // hold the certified champion, and a kill while certifying redoes the generation and the
       // certification to the same bits.
-      for (const Individual* c : CertificationCandidates(state, e.certify_top)) {
+      for (const Individual* c : CertificationCandidates(state, e.certify_top, config.fitness.target_gait)) {
         // NOTE: a body stop_certified refused is refused again (the analysis is a pure function of
         // the genome and the config), so it is not analysed twice; after a resume the list is
         // empty and the analysis is repeated, to the same answer.
@@ -156,12 +156,12 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
   }
 }
 
-const Individual* StopCandidate(const Population& generation) {
+const Individual* StopCandidate(const Population& generation, TargetGait target) {
   const Individual* best = nullptr;
   double best_error = 0.0;
   for (const Individual& ind : generation) {
     const LimitCycle& lc = ind.result.limit_cycle;
-    if (ind.reused || ind.result.gait.class_steps < kCertifiedMinClassSteps || !lc.periodic ||
+    if (ind.reused || TargetClassSteps(ind.result.gait, target) < kCertifiedMinClassSteps || !lc.periodic ||
         (lc.period != 1 && lc.period != 2)) {
       continue;
     }
@@ -183,9 +183,9 @@ double HallError(const Evaluation& result) {
   return error;
 }
 
-void UpdateHall(std::vector<HallEntry>& hall, const Population& generation, int g, int size) {
+void UpdateHall(std::vector<HallEntry>& hall, const Population& generation, int g, int size, TargetGait target) {
   for (const Individual& ind : generation) {
-    if (ind.result.gait.class_steps < kCertifiedMinClassSteps) continue;
+    if (TargetClassSteps(ind.result.gait, target) < kCertifiedMinClassSteps) continue;
     // NOTE: a survivor or a duplicate of a kept genome is the same body with the same life (the
     // evaluation is a pure function of the genome); the first one kept, the earliest, stays.
     bool seen = false;
@@ -200,7 +200,7 @@ void UpdateHall(std::vector<HallEntry>& hall, const Population& generation, int 
   if (static_cast<int>(hall.size()) > size) hall.resize(static_cast<std::size_t>(size));
 }
 
-std::vector<const Individual*> CertificationCandidates(const RunState& state, int top) {
+std::vector<const Individual*> CertificationCandidates(const RunState& state, int top, TargetGait target) {
   std::vector<const Individual*> ranked;
   if (state.champion) ranked.push_back(&*state.champion);
   for (const HallEntry& h : state.hall) ranked.push_back(&h.individual);
@@ -212,7 +212,7 @@ std::vector<const Individual*> CertificationCandidates(const RunState& state, in
   std::vector<const Individual*> out;
   for (const Individual* c : ranked) {
     if (static_cast<int>(out.size()) >= top) break;
-    if (c->result.gait.class_steps < kCertifiedMinClassSteps) continue;
+    if (TargetClassSteps(c->result.gait, target) < kCertifiedMinClassSteps) continue;
     bool seen = false;
     for (const Individual* o : out) seen = seen || o->genome == c->genome;
     if (!seen) out.push_back(c);

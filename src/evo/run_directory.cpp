@@ -187,9 +187,9 @@ void ReadHall(const CheckpointReader& r, const json& j, const Config& config, st
     if (ind.id < 0 || (p > 0 && ind.id / p != h.generation)) {
       r.Fail(key + ".individual.id", "is not an id of generation " + std::to_string(h.generation));
     }
-    if (ind.result.gait.class_steps < kCertifiedMinClassSteps) {
+    if (TargetClassSteps(ind.result.gait, config.fitness.target_gait) < kCertifiedMinClassSteps) {
       r.Fail(key + ".individual.result", "has fewer than " + std::to_string(kCertifiedMinClassSteps) +
-                                             " class steps: not a walker the hall keeps");
+                                             " class steps of the target gait: not a walker the hall keeps");
     }
     for (const HallEntry& o : state.hall) {
       if (o.individual.genome == ind.genome) r.Fail(key + ".individual.genes", "repeats an earlier entry's genome");
@@ -198,7 +198,7 @@ void ReadHall(const CheckpointReader& r, const json& j, const Config& config, st
   }
   // UpdateHall of the hall itself changes nothing exactly when it is in the hall's order.
   std::vector<HallEntry> ordered = state.hall;
-  UpdateHall(ordered, {}, 0, size);
+  UpdateHall(ordered, {}, 0, size, config.fitness.target_gait);
   for (std::size_t i = 0; i < ordered.size(); ++i) {
     if (ordered[i].individual.id != state.hall[i].individual.id) {
       r.Fail("state.hall", "is not in the hall's order (closest to a cycle first, then by id)");

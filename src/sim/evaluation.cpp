@@ -26,11 +26,20 @@ double CertifiedReward(const LimitCycle& c, double scale) {
   return 1.0 / (1.0 + error / scale);
 }
 
-double CertifiedSteps(const Evaluation& e, double scale) {
+int TargetClassSteps(const GaitSummary& g, TargetGait target) {
+  switch (target) {
+    case TargetGait::kAny: return g.class_steps;
+    case TargetGait::kWalk: return g.gait == GaitClass::kWalk ? g.class_steps : 0;
+    case TargetGait::kRun: return g.gait == GaitClass::kRun ? g.class_steps : 0;
+  }
+  return 0;
+}
+
+double CertifiedSteps(const Evaluation& e, double scale, TargetGait target) {
   const double error = PeriodError(e.limit_cycle);
   if (!(error >= 0.0)) return 0.0;  // as CertifiedReward
   // NOTE: steps / (1 + e / scale) rather than steps x CertifiedReward: one rounding, not two.
-  return static_cast<double>(e.gait.class_steps) / (1.0 + error / scale);
+  return static_cast<double>(TargetClassSteps(e.gait, target)) / (1.0 + error / scale);
 }
 
 double StabilityReward(double contraction) {
@@ -48,7 +57,7 @@ double StagedReward(const LimitCycle& c, double scale) {
 double Fitness(const Evaluation& e, const FitnessDef& def) {
   if (IsNumericalFailure(e.death)) return 0.0;
   if (def.function == FitnessFunction::kCertifiedSteps) {
-    const double c = CertifiedSteps(e, def.certified_scale);
+    const double c = CertifiedSteps(e, def.certified_scale, def.target_gait);
     return std::isfinite(c) ? c : 0.0;
   }
   const double hip = std::max(e.avg_hip, def.hip_floor);
@@ -63,7 +72,7 @@ double Fitness(const Evaluation& e, const FitnessDef& def) {
     case FitnessFunction::kCycle: f *= 1.0 + CycleReward(e.limit_cycle, def.cycle_scale); break;
     case FitnessFunction::kCertifiedSteps: break;  // returned above: it is not built on eq. 1
     case FitnessFunction::kStaged:
-      f *= 1.0 + e.gait.class_steps * StagedReward(e.limit_cycle, def.certified_scale);
+      f *= 1.0 + TargetClassSteps(e.gait, def.target_gait) * StagedReward(e.limit_cycle, def.certified_scale);
       break;
   }
   // NOTE: finite for every valid config (the FitnessDef floors, see core/config_fields.hpp); the

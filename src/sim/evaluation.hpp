@@ -71,7 +71,7 @@ struct Evaluation {
 /// FitnessDef floors so that a perfectly upright body scores a large finite number; d is used as is
 /// (a body that went uphill scores negative, which selection counts as zero); a numerical failure
 /// scores 0. "cycle" is eq. (1) times 1 + CycleReward (the paper's future work E). "staged" is eq. 1
-/// times (1 + class_steps x StagedReward): a body with no cycle to judge (a fall, a roll, too few
+/// times (1 + TargetClassSteps x StagedReward): a body with no cycle to judge (a fall, a roll, too few
 /// touchdowns) scores eq. 1, so the search climbs eq. 1's slope to the first steps; a walker or a
 /// runner on a stable cycle up to 1 + class_steps times more, one on an unstable cycle little more.
 /// "certified_steps" is not built on eq. 1: it is CertifiedSteps, a fitness a wheel cannot win.
@@ -83,11 +83,16 @@ double Fitness(const Evaluation& e, const FitnessDef& def);
 /// `scale` is FitnessDef::certified_scale (dimensionless, like e; > 0). Range [0, 1].
 double CertifiedReward(const LimitCycle& c, double scale);
 
-/// The "certified_steps" fitness: the strides that belong to the body's own gait class
-/// (GaitSummary::class_steps: 0 for a roll, a slide, a stand or a fall) times CertifiedReward.
-/// So a wheel, a sliding or a falling body scores 0 however far it goes; a walker or a runner
-/// scores up to its stride count. Range [0, class_steps].
-double CertifiedSteps(const Evaluation& e, double scale);
+/// The class steps that `target` (FitnessDef::target_gait) credits: GaitSummary::class_steps for
+/// kAny, and for kWalk or kRun only when the body is of that class, else 0. A search for runners
+/// then treats a walker as it treats a wheel: a body with no steps of the gait it looks for.
+int TargetClassSteps(const GaitSummary& g, TargetGait target);
+
+/// The "certified_steps" fitness: the strides that belong to the body's own gait class and that
+/// `target` credits (TargetClassSteps: 0 for a roll, a slide, a stand or a fall) times
+/// CertifiedReward. So a wheel, a sliding or a falling body scores 0 however far it goes; a walker
+/// or a runner scores up to its stride count. Range [0, class_steps].
+double CertifiedSteps(const Evaluation& e, double scale, TargetGait target);
 
 /// How much a measured contraction (LimitCycle::contraction, per stride) says the cycle is stable:
 /// 1 / (1 + rho^16), a smooth step at the unit circle: 0.97 at rho = 0.8, 0.85 at 0.9, 1/2 at 1,

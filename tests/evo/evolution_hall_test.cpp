@@ -66,11 +66,11 @@ TEST(HallOfWalkers, KeepsTheDistinctWalkersClosestToACycleOverGenerations) {
   std::vector<HallEntry> hall;
   UpdateHall(hall, {Walker(0, 10, 25, 0.04, 0.1), Walker(1, 90, 40, 0.20, 0.2), Walker(2, 50, 19, 0.001, 0.3) /* 19 steps */,
                     Walker(3, 20, 20, 0.04, 0.4) /* ties 0: by id */},
-             0, 3);
+             0, 3, TargetGait::kAny);
   EXPECT_EQ(Ids(hall), (std::vector<std::int64_t>{0, 3, 1}));
   // The next generation: a survivor of body 0 (the same genome, a new id) stays body 0 of
   // generation 0; a closer walker comes first; the farthest falls off the end.
-  UpdateHall(hall, {Walker(4, 10, 25, 0.04, 0.1), Walker(5, 5, 22, 0.01, 0.5), Walker(6, 99, 30, 0.5, 0.6)}, 1, 3);
+  UpdateHall(hall, {Walker(4, 10, 25, 0.04, 0.1), Walker(5, 5, 22, 0.01, 0.5), Walker(6, 99, 30, 0.5, 0.6)}, 1, 3, TargetGait::kAny);
   EXPECT_EQ(Ids(hall), (std::vector<std::int64_t>{5, 0, 3}));
   EXPECT_EQ(hall[0].generation, 1);
   EXPECT_EQ(hall[1].generation, 0);
@@ -85,11 +85,31 @@ TEST(CertificationCandidates, TheHallComesBetweenTheChampionAndTheLastGeneration
             {Walker(8, 6, 20, 0.01, 0.8), 1}};
   s.population = {Walker(10, 40, 25, 0.1, 0.2), Walker(11, 5, 25, 0.001, 0.7) /* hall body 7's genome */};
   std::vector<std::int64_t> ids;
-  for (const Individual* c : CertificationCandidates(s, 10)) ids.push_back(c->id);
+  for (const Individual* c : CertificationCandidates(s, 10, TargetGait::kAny)) ids.push_back(c->id);
   EXPECT_EQ(ids, (std::vector<std::int64_t>{3, 7, 8, 10}));
   ids.clear();
-  for (const Individual* c : CertificationCandidates(s, 2)) ids.push_back(c->id);
+  for (const Individual* c : CertificationCandidates(s, 2, TargetGait::kAny)) ids.push_back(c->id);
   EXPECT_EQ(ids, (std::vector<std::int64_t>{3, 7}));
+}
+
+TEST(HallOfWalkers, ASearchForRunnersKeepsOnlyRunners) {
+  Individual runner = Walker(1, 5, 25, 0.03, 0.2);
+  runner.result.gait.gait = GaitClass::kRun;
+  Individual walker = Walker(0, 50, 40, 0.001, 0.1);
+  walker.result.gait.gait = GaitClass::kWalk;
+  std::vector<HallEntry> hall;
+  UpdateHall(hall, {walker, runner}, 0, 3, TargetGait::kRun);
+  EXPECT_EQ(Ids(hall), (std::vector<std::int64_t>{1}));
+  hall.clear();
+  UpdateHall(hall, {walker, runner}, 0, 3, TargetGait::kWalk);
+  EXPECT_EQ(Ids(hall), (std::vector<std::int64_t>{0}));
+  // The candidates too: the fittest walker is passed over for the runner.
+  RunState s;
+  s.champion = walker;
+  s.population = {walker, runner};
+  std::vector<std::int64_t> ids;
+  for (const Individual* c : CertificationCandidates(s, 10, TargetGait::kRun)) ids.push_back(c->id);
+  EXPECT_EQ(ids, (std::vector<std::int64_t>{1}));
 }
 
 // ---- whole runs ----------------------------------------------------------------------------------

@@ -42,10 +42,20 @@ TEST(StopCandidate, IsTheNewWalkerClosestToARepeatingLife) {
                           Life(2, 40, 4, 0.0001),                    // period 4: not a certificate's
                           Life(3, 40, 0, 0.0),                       // no cycle
                           Life(4, 25, 2, 0.008), Life(6, 22, 1, 0.004), Life(5, 20, 1, 0.004)};
-  const Individual* c = StopCandidate(pop);
+  const Individual* c = StopCandidate(pop, TargetGait::kAny);
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(c->id, 5);  // 0.004 at period 1, tied with 6: the lower id
-  EXPECT_EQ(StopCandidate({Life(0, 30, 1, 0.001, true), Life(1, 19, 1, 0.0)}), nullptr);
+  EXPECT_EQ(StopCandidate({Life(0, 30, 1, 0.001, true), Life(1, 19, 1, 0.0)}, TargetGait::kAny), nullptr);
+}
+
+TEST(StopCandidate, ASearchForRunnersStopsOnlyOnARunner) {
+  Individual walker = Life(0, 30, 1, 0.0001);
+  walker.result.gait.gait = GaitClass::kWalk;
+  Individual runner = Life(1, 25, 1, 0.004);
+  runner.result.gait.gait = GaitClass::kRun;
+  EXPECT_EQ(StopCandidate({walker, runner}, TargetGait::kAny)->id, 0);
+  EXPECT_EQ(StopCandidate({walker, runner}, TargetGait::kRun)->id, 1);
+  EXPECT_EQ(StopCandidate({walker}, TargetGait::kRun), nullptr);
 }
 
 Config NearTheReferenceWalker() {
@@ -106,6 +116,19 @@ TEST(StopCertified, StopsAtTheFirstCertifiedCandidateWhichBecomesTheChampion) {
   EXPECT_TRUE(resumed.already_finished);
   EXPECT_EQ(resumed.stop_reason, "certified");
   EXPECT_TRUE(again.empty());
+}
+
+TEST(StopCertified, ASearchForRunnersAmongWalkersAsksForNoCertificate) {
+  // The same run with fitness.target_gait run: its walkers are no candidates, so neither the stop
+  // rule nor the final certification asks for an analysis, and the run ends on its generations.
+  Config c = NearTheReferenceWalker();
+  c.fitness.target_gait = TargetGait::kRun;
+  std::vector<std::int64_t> asked;
+  EvolveHooks hooks;
+  hooks.certify = CertifyAfterGenerationZero{&asked};
+  const EvolveOutcome r = RunTo(c, Dir("runners"), 1, hooks);
+  EXPECT_EQ(r.stop_reason, "generations");
+  EXPECT_TRUE(asked.empty());
 }
 
 TEST(StopCertified, ARunThatCertifiesNoneEndsAsBeforeWithTheFinalCertification) {

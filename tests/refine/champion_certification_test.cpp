@@ -62,10 +62,10 @@ TEST(CertificationCandidates, TheChampionThenTheLastGenerationByFitnessDistinctA
   s.population = {Body(10, 5, 25, 0.2), Body(11, 50, 30, 0.1) /* the champion's genome again */,
                   Body(12, 40, 19, 0.3) /* too few class steps */, Body(13, 20, 21, 0.4), Body(14, 20, 40, 0.5)};
   std::vector<std::int64_t> ids;
-  for (const Individual* c : CertificationCandidates(s, 10)) ids.push_back(c->id);
+  for (const Individual* c : CertificationCandidates(s, 10, TargetGait::kAny)) ids.push_back(c->id);
   EXPECT_EQ(ids, (std::vector<std::int64_t>{3, 13, 14, 10}));  // a tie keeps population order
   ids.clear();
-  for (const Individual* c : CertificationCandidates(s, 2)) ids.push_back(c->id);
+  for (const Individual* c : CertificationCandidates(s, 2, TargetGait::kAny)) ids.push_back(c->id);
   EXPECT_EQ(ids, (std::vector<std::int64_t>{3, 13}));
 }
 
@@ -94,7 +94,7 @@ TEST(CertifiedChampion, TheRunLoopMakesTheFittestCertifiedCandidateTheChampion) 
                                     asked.push_back(ind.id);
                                     return asked.size() == 2;
                                   }});
-  const std::vector<const Individual*> expected = CertificationCandidates(plain.state, 4);
+  const std::vector<const Individual*> expected = CertificationCandidates(plain.state, 4, TargetGait::kAny);
   ASSERT_GE(expected.size(), 2u) << "the launch search must hold two distinct walkers of 20 steps";
   ASSERT_EQ(asked.size(), 2u);
   EXPECT_EQ(asked[0], plain.state.champion->id);

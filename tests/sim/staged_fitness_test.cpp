@@ -78,6 +78,55 @@ TEST(StagedFitness, IsEquationOneWithoutACycleToJudge) {
   EXPECT_EQ(Fitness(exploded, Staged()), 0.0);
 }
 
+TEST(TargetGait, CreditsTheClassStepsOnlyOfTheGaitItNames) {
+  GaitSummary walk;
+  walk.gait = GaitClass::kWalk;
+  walk.class_steps = 12;
+  GaitSummary run = walk;
+  run.gait = GaitClass::kRun;
+  EXPECT_EQ(TargetClassSteps(walk, TargetGait::kAny), 12);
+  EXPECT_EQ(TargetClassSteps(run, TargetGait::kAny), 12);
+  EXPECT_EQ(TargetClassSteps(walk, TargetGait::kWalk), 12);
+  EXPECT_EQ(TargetClassSteps(walk, TargetGait::kRun), 0);
+  EXPECT_EQ(TargetClassSteps(run, TargetGait::kRun), 12);
+  EXPECT_EQ(TargetClassSteps(run, TargetGait::kWalk), 0);
+  // A class with steps of its own (a hop's one-foot strides) is neither gait.
+  GaitSummary hop = walk;
+  hop.gait = GaitClass::kHop;
+  EXPECT_EQ(TargetClassSteps(hop, TargetGait::kAny), 12);
+  EXPECT_EQ(TargetClassSteps(hop, TargetGait::kWalk), 0);
+  EXPECT_EQ(TargetClassSteps(hop, TargetGait::kRun), 0);
+}
+
+TEST(TargetGait, ASearchForRunnersScoresAWalkerAsEquationOneAndARunnerAsBefore) {
+  FitnessDef runs = Staged();
+  runs.target_gait = TargetGait::kRun;
+  const Evaluation walker = Constructed();
+  EXPECT_EQ(Fitness(walker, runs), EquationOne(walker));
+  EXPECT_GT(Fitness(walker, Staged()), 5.0 * EquationOne(walker));
+  Evaluation runner = Constructed();
+  runner.gait.gait = GaitClass::kRun;
+  EXPECT_EQ(Fitness(runner, runs), Fitness(walker, Staged()));
+  FitnessDef walks = Staged();
+  walks.target_gait = TargetGait::kWalk;
+  EXPECT_EQ(Fitness(runner, walks), EquationOne(runner));
+  // certified_steps likewise: the steps of the other gait count nothing.
+  FitnessDef certified;
+  certified.function = FitnessFunction::kCertifiedSteps;
+  certified.target_gait = TargetGait::kRun;
+  EXPECT_EQ(Fitness(walker, certified), 0.0);
+  EXPECT_DOUBLE_EQ(Fitness(runner, certified), 12.0 / 1.5);
+}
+
+TEST(TargetGait, IsLeftOutOfConfigYamlAtItsDefaultAndRoundTrips) {
+  // Left out at `any`, so the config.yaml (and hash) of every earlier run is unchanged and resumes.
+  Config c;
+  EXPECT_EQ(ToYaml(c).find("target_gait"), std::string::npos);
+  c.fitness.target_gait = TargetGait::kRun;
+  EXPECT_NE(ToYaml(c).find("target_gait: run"), std::string::npos);
+  EXPECT_EQ(ParseConfig(ToYaml(c), "c.yaml").fitness.target_gait, TargetGait::kRun);
+}
+
 Evaluation Measure(const std::string& config_file, const std::string& genome_file, FitnessFunction f) {
   Config c = LoadConfig(SourcePath(config_file));
   c.fitness.function = f;
