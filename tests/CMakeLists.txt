@@ -36,6 +36,7 @@ add_executable(core_tests
   cli/numeric_option_test.cpp
   evo/operators_test.cpp
   evo/evolution_test.cpp
+  evo/shipped_configs_test.cpp
   evo/determinism_test.cpp
   evo/evaluator_test.cpp
   evo/evaluator_noise_test.cpp
