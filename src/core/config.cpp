@@ -499,8 +499,8 @@ std::string ToYaml(const Config& c) {
   // A default evaluation section is not written: the config.yaml of a run without noise stays as
   // it was before the section existed.
   // NOTE: so are keys newer than the runs of earlier sessions, at their defaults
-  // (evolution.portfolio_cmaes_bodies, evolution.refine_top, fitness.target_gait): a resume would otherwise refuse those
-  // runs as written in an older layout.
+  // (evolution.portfolio_cmaes_bodies, evolution.refine_top, fitness.target_gait): a resume would
+  // otherwise refuse those runs as written in an older layout.
   EmitVisitor writer{y, c.evaluation == EvaluationDef{} ? "evaluation" : "", {}};
   const EvolutionDef defaults;
   if (c.evolution.portfolio_cmaes_bodies == defaults.portfolio_cmaes_bodies) writer.omit_keys.push_back("portfolio_cmaes_bodies");

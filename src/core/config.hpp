@@ -33,7 +33,7 @@ enum class FitnessFunction {
 
 /// Which gait's steps the cycle fitnesses (certified_steps, staged) and a run's certification credit.
 enum class TargetGait {
-  kAny,   ///< "any": the steps of the body's own class, walk or run (the class rule of sim/gait.hpp)
+  kAny,   ///< "any": the steps of the body's own class, whichever (walk, run, hop, bound; sim/gait.hpp)
   kWalk,  ///< "walk": only a body of class walk has steps; a runner counts as a body without a cycle
   kRun,   ///< "run": only a body of class run has steps
 };

@@ -120,7 +120,7 @@ TEST(TargetGait, ASearchForRunnersScoresAWalkerAsEquationOneAndARunnerAsBefore) 
 
 TEST(TargetGait, IsLeftOutOfConfigYamlAtItsDefaultAndRoundTrips) {
   // Left out at `any`, so the config.yaml (and hash) of every earlier run is unchanged and resumes.
-  Config c;
+  Config c = ParseConfig("fitness:\n  function: staged\n", "c.yaml");
   EXPECT_EQ(ToYaml(c).find("target_gait"), std::string::npos);
   c.fitness.target_gait = TargetGait::kRun;
   EXPECT_NE(ToYaml(c).find("target_gait: run"), std::string::npos);
