@@ -94,8 +94,8 @@ int RunEvolution(const EvolveArgs& args, EvaluationBackend& backend) {
     hooks.certify = [&config](const Individual& ind) {
       const WalkerAnalysis a = CertifyingAnalysis(ind.genome, config);
       std::fprintf(stderr, "pdw evolve: certifying body %lld (fitness %.6g): %s\n", static_cast<long long>(ind.id),
-                   ind.result.fitness, CertificationSummary(a).c_str());
-      return IsCertifiedChampion(a);
+                   ind.result.fitness, CertificationSummary(a, config.fitness.target_gait).c_str());
+      return IsCertifiedChampion(a, config.fitness.target_gait);
     };
   }
   const EvolveOutcome r = Evolve(config, o, backend, g_stop, hooks);

@@ -34,7 +34,7 @@ enum class FitnessFunction {
 /// Which gait's steps the cycle fitnesses (certified_steps, staged) and a run's certification credit.
 enum class TargetGait {
   kAny,   ///< "any": the steps of the body's own class, whichever (walk, run, hop, bound; sim/gait.hpp)
-  kWalk,  ///< "walk": only a body of class walk has steps; a runner counts as a body without a cycle
+  kWalk,  ///< "walk": only a body of class walk has steps; any other class (run, hop, bound) has none
   kRun,   ///< "run": only a body of class run has steps
 };
 
@@ -165,7 +165,8 @@ struct FitnessDef {
   double froude_floor = 1e-3;          ///< |Fr - Fr0| below this is taken as this (range [1e-09, 1])
   double cycle_scale = 0.02;           ///< cycle: the return error at which the reward is ln 2 (range [1e-06, 10])
   double certified_scale = 0.02;       ///< certified_steps, staged: the return error at which a step counts half (range [1e-06, 10])
-  TargetGait target_gait = TargetGait::kAny;  ///< any | walk | run: whose class steps count (certified_steps, staged, certification)
+  /// any | walk | run: whose class steps certified_steps, staged and the run's certification count
+  TargetGait target_gait = TargetGait::kAny;
   bool operator==(const FitnessDef&) const = default;
 };
 

@@ -87,8 +87,8 @@ double HallError(const Evaluation& result);
 
 /// evolution.certify_hall: `hall` (best first, at most `size`) with the bodies of `generation`
 /// (evaluated, born in generation `g`) that have at least kCertifiedMinClassSteps class steps
-/// that `target` credits merged in, ordered by HallError and then by id (the earlier body first), one per distinct genome
-/// (the first kept), cut to `size`. A pure function of its arguments: the same hall for any number
+/// that `target` credits merged in, ordered by HallError and then by id (the earlier body first),
+/// one per distinct genome (the first kept), cut to `size`. A pure function of its arguments: the same hall for any number
 /// of workers, and after a resume, which reads the hall back from the checkpoint.
 void UpdateHall(std::vector<HallEntry>& hall, const Population& generation, int g, int size, TargetGait target);
 

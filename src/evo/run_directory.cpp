@@ -169,7 +169,8 @@ class CheckpointReader {
 /// The checkpoint's "hall" (evolution.certify_hall) into state.hall, checked against what a run of
 /// `config` could have written: at most certify_hall entries, each a valid individual born in a
 /// generation 0..state.generation (its id in that generation's range when generations have `p`
-/// individuals, p > 0), a walker of at least kCertifiedMinClassSteps class steps, genomes
+/// individuals, p > 0), a body of at least kCertifiedMinClassSteps class steps that
+/// fitness.target_gait credits (TargetClassSteps), genomes
 /// distinct, in UpdateHall's order. The CSV check (Resume) then matches each to its row.
 void ReadHall(const CheckpointReader& r, const json& j, const Config& config, std::int64_t p, RunState& state) {
   const int size = config.evolution.certify_hall;

@@ -12,17 +12,17 @@ WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config) {
   return AnalyzeWalker(genome, config, options);
 }
 
-bool IsCertifiedChampion(const WalkerAnalysis& a) {
+bool IsCertifiedChampion(const WalkerAnalysis& a, TargetGait target) {
   return IsCertified(a) && (a.fixed_point.period == 1 || a.fixed_point.period == 2) &&
-         a.evaluation.gait.class_steps >= kCertifiedMinClassSteps;
+         TargetClassSteps(a.evaluation.gait, target) >= kCertifiedMinClassSteps;
 }
 
-std::string CertificationSummary(const WalkerAnalysis& a) {
+std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target) {
   char line[256];
   if (a.fixed_point.converged) {
     std::snprintf(line, sizeof line, "%s, %d class steps, period %d, max |multiplier| %.4g%s",
                   std::string(ToString(a.evaluation.gait.gait)).c_str(), a.evaluation.gait.class_steps,
-                  a.fixed_point.period, a.floquet.max_abs, IsCertifiedChampion(a) ? ", certified" : ", not certified");
+                  a.fixed_point.period, a.floquet.max_abs, IsCertifiedChampion(a, target) ? ", certified" : ", not certified");
   } else {
     std::snprintf(line, sizeof line, "%s, %d class steps, no orbit found, not certified",
                   std::string(ToString(a.evaluation.gait.gait)).c_str(), a.evaluation.gait.class_steps);

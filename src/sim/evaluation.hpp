@@ -73,7 +73,7 @@ struct Evaluation {
 /// scores 0. "cycle" is eq. (1) times 1 + CycleReward (the paper's future work E). "staged" is eq. 1
 /// times (1 + TargetClassSteps x StagedReward): a body with no cycle to judge (a fall, a roll, too few
 /// touchdowns) scores eq. 1, so the search climbs eq. 1's slope to the first steps; a walker or a
-/// runner on a stable cycle up to 1 + class_steps times more, one on an unstable cycle little more.
+/// runner on a stable cycle up to 1 + TargetClassSteps times more, one on an unstable cycle little more.
 /// "certified_steps" is not built on eq. 1: it is CertifiedSteps, a fitness a wheel cannot win.
 double Fitness(const Evaluation& e, const FitnessDef& def);
 

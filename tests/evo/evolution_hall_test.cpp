@@ -70,7 +70,8 @@ TEST(HallOfWalkers, KeepsTheDistinctWalkersClosestToACycleOverGenerations) {
   EXPECT_EQ(Ids(hall), (std::vector<std::int64_t>{0, 3, 1}));
   // The next generation: a survivor of body 0 (the same genome, a new id) stays body 0 of
   // generation 0; a closer walker comes first; the farthest falls off the end.
-  UpdateHall(hall, {Walker(4, 10, 25, 0.04, 0.1), Walker(5, 5, 22, 0.01, 0.5), Walker(6, 99, 30, 0.5, 0.6)}, 1, 3, TargetGait::kAny);
+  UpdateHall(hall, {Walker(4, 10, 25, 0.04, 0.1), Walker(5, 5, 22, 0.01, 0.5), Walker(6, 99, 30, 0.5, 0.6)}, 1, 3,
+             TargetGait::kAny);
   EXPECT_EQ(Ids(hall), (std::vector<std::int64_t>{5, 0, 3}));
   EXPECT_EQ(hall[0].generation, 1);
   EXPECT_EQ(hall[1].generation, 0);
@@ -230,7 +231,7 @@ TEST(CertifyHall, KilledAtAnyMomentResumesToTheSameRun) {
   // Through the binary, with pdw evolve's own certificate (refine/champion_certification.hpp).
   const Config c = HallSearch(4);
   EvolveHooks hooks;
-  hooks.certify = [&c](const Individual& ind) { return IsCertifiedChampion(CertifyingAnalysis(ind.genome, c)); };
+  hooks.certify = [&c](const Individual& ind) { return IsCertifiedChampion(CertifyingAnalysis(ind.genome, c), TargetGait::kAny); };
   const fs::path whole = FreshDir("kill_whole"), killed = FreshDir("kill_9");
   RunTo(c, whole, 2, hooks);
   fs::create_directories(killed.parent_path());
@@ -281,6 +282,30 @@ TEST(CertifyHall, OffWritesNoHallAndTheCheckpointsHallIsChecked) {
   // Put back, the run resumes and finishes.
   std::ofstream(cp) << good;
   EXPECT_EQ(RunTo(c, on, 1, hooks, true).stop_reason, "generations");
+}
+
+TEST(CertifyHall, AResumedHallIsCheckedAgainstTheTargetGait) {
+  // A search for walkers keeps walkers in its hall; a checkpoint whose hall holds a runner is not
+  // one it wrote (its class steps credit nothing under target_gait walk), and resuming refuses it.
+  const fs::path d = FreshDir("target");
+  EvolveHooks hooks;
+  hooks.certify = RefuseTheFittest{Plain().state.champion->result.fitness};
+  Config c = HallSearch(4);
+  c.fitness.target_gait = TargetGait::kWalk;
+  ASSERT_TRUE(RunTo(c, d, 1, hooks, false, 3).interrupted);
+  const fs::path cp = d / "checkpoint.json";
+  nlohmann::json k = nlohmann::json::parse(ReadFile(cp));
+  ASSERT_GE(k.at("state").at("hall").size(), 1u);
+  ASSERT_EQ(k["state"]["hall"][0]["individual"]["result"]["gait"]["class"], "walk");
+  k["state"]["hall"][0]["individual"]["result"]["gait"]["class"] = "run";
+  k["checksum"] = Fnv1a(k.at("state").dump());
+  std::ofstream(cp) << k.dump() << "\n";
+  try {
+    RunTo(c, d, 1, hooks, true);
+    ADD_FAILURE() << "accepted a runner in a walker search's hall";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("state.hall[0].individual.result"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CertifyHall, TheConfigRefusesAHallOutOfRangeOrWithoutCertification) {

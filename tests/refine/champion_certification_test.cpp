@@ -28,23 +28,28 @@ using testing_support::ReferenceGenome;
 TEST(ChampionCertification, CertifiesTheReferenceWalker) {
   const Config c = ReferenceConfig();
   const WalkerAnalysis a = CertifyingAnalysis(ReferenceGenome(c), c);
-  EXPECT_TRUE(IsCertifiedChampion(a));
+  EXPECT_TRUE(IsCertifiedChampion(a, TargetGait::kAny));
+  EXPECT_TRUE(IsCertifiedChampion(a, TargetGait::kWalk));
+  // A search for runners does not certify a walker, however stable its cycle.
+  EXPECT_FALSE(IsCertifiedChampion(a, TargetGait::kRun));
+  EXPECT_NE(CertificationSummary(a, TargetGait::kRun).find("not certified"), std::string::npos);
   EXPECT_EQ(a.fixed_point.period, 1);
   EXPECT_NEAR(a.floquet.max_abs, 0.8227, 1e-3);
   EXPECT_FALSE(a.robustness.has_value()) << "certification skips the robustness estimates";
-  EXPECT_NE(CertificationSummary(a).find("walk, "), std::string::npos) << CertificationSummary(a);
+  EXPECT_NE(CertificationSummary(a, TargetGait::kAny).find("walk, "), std::string::npos)
+      << CertificationSummary(a, TargetGait::kAny);
 }
 
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {
   Config c = ReferenceConfig();
   Genome faller = ReferenceGenome(c);
   faller[Gene::v_ini] = Info(Gene::v_ini).limit_hi;  // launched far too fast: it falls at once
-  EXPECT_FALSE(IsCertifiedChampion(CertifyingAnalysis(faller, c)));
+  EXPECT_FALSE(IsCertifiedChampion(CertifyingAnalysis(faller, c), TargetGait::kAny));
   // The same stable orbit, but a life of ~10 double steps: below the certificate's 20.
   c.simulation.max_time = 8;
   const WalkerAnalysis shortlived = CertifyingAnalysis(ReferenceGenome(c), c);
   EXPECT_LT(shortlived.evaluation.gait.class_steps, kCertifiedMinClassSteps);
-  EXPECT_FALSE(IsCertifiedChampion(shortlived));
+  EXPECT_FALSE(IsCertifiedChampion(shortlived, TargetGait::kAny));
 }
 
 Individual Body(std::int64_t id, double fitness, int class_steps, double gene0) {

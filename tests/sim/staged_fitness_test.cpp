@@ -90,12 +90,15 @@ TEST(TargetGait, CreditsTheClassStepsOnlyOfTheGaitItNames) {
   EXPECT_EQ(TargetClassSteps(walk, TargetGait::kRun), 0);
   EXPECT_EQ(TargetClassSteps(run, TargetGait::kRun), 12);
   EXPECT_EQ(TargetClassSteps(run, TargetGait::kWalk), 0);
-  // A class with steps of its own (a hop's one-foot strides) is neither gait.
-  GaitSummary hop = walk;
-  hop.gait = GaitClass::kHop;
-  EXPECT_EQ(TargetClassSteps(hop, TargetGait::kAny), 12);
-  EXPECT_EQ(TargetClassSteps(hop, TargetGait::kWalk), 0);
-  EXPECT_EQ(TargetClassSteps(hop, TargetGait::kRun), 0);
+  // A class with steps of its own (a hop's one-foot strides, a bound's together strides) is
+  // neither gait.
+  for (GaitClass other : {GaitClass::kHop, GaitClass::kBound}) {
+    GaitSummary g = walk;
+    g.gait = other;
+    EXPECT_EQ(TargetClassSteps(g, TargetGait::kAny), 12);
+    EXPECT_EQ(TargetClassSteps(g, TargetGait::kWalk), 0);
+    EXPECT_EQ(TargetClassSteps(g, TargetGait::kRun), 0);
+  }
 }
 
 TEST(TargetGait, ASearchForRunnersScoresAWalkerAsEquationOneAndARunnerAsBefore) {
