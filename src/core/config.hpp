@@ -165,8 +165,7 @@ struct FitnessDef {
   double froude_floor = 1e-3;          ///< |Fr - Fr0| below this is taken as this (range [1e-09, 1])
   double cycle_scale = 0.02;           ///< cycle: the return error at which the reward is ln 2 (range [1e-06, 10])
   double certified_scale = 0.02;       ///< certified_steps, staged: the return error at which a step counts half (range [1e-06, 10])
-  /// any | walk | run: whose class steps certified_steps, staged and the run's certification count
-  TargetGait target_gait = TargetGait::kAny;
+  TargetGait target_gait = TargetGait::kAny;  ///< any | walk | run: whose class steps count (fitness, certification)
   bool operator==(const FitnessDef&) const = default;
 };
 

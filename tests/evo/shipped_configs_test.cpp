@@ -1,6 +1,7 @@
-// Every config shipped in configs/ loads and passes its search's rules: a renamed key, a range
-// narrowed in the field list or a gene range outside its limits would otherwise surface only when a
-// user runs the make target that uses the file (configs/ holds about 40).
+// Every config shipped in configs/ passes its search's rules (ValidateForSearch: CMA-ES's genes,
+// the portfolio's population, MAP-Elites' axes...), which the parser alone does not check
+// (ConfigRoundTrip.EveryFileInConfigsResolvesAndReadsBackUnchanged loads and round-trips each):
+// a broken one would otherwise surface only when a user runs the make target that uses it.
 
 #include <gtest/gtest.h>
 
