@@ -161,7 +161,7 @@ const Individual* StopCandidate(const Population& generation, TargetGait target)
   double best_error = 0.0;
   for (const Individual& ind : generation) {
     const LimitCycle& lc = ind.result.limit_cycle;
-    if (ind.reused || TargetClassSteps(ind.result.gait, target) < kCertifiedMinClassSteps || !lc.periodic ||
+    if (ind.reused || !HasCertifiableSteps(ind.result.gait, target) || !lc.periodic ||
         (lc.period != 1 && lc.period != 2)) {
       continue;
     }
@@ -185,7 +185,7 @@ double HallError(const Evaluation& result) {
 
 void UpdateHall(std::vector<HallEntry>& hall, const Population& generation, int g, int size, TargetGait target) {
   for (const Individual& ind : generation) {
-    if (TargetClassSteps(ind.result.gait, target) < kCertifiedMinClassSteps) continue;
+    if (!HasCertifiableSteps(ind.result.gait, target)) continue;
     // NOTE: a survivor or a duplicate of a kept genome is the same body with the same life (the
     // evaluation is a pure function of the genome); the first one kept, the earliest, stays.
     bool seen = false;
@@ -212,7 +212,7 @@ std::vector<const Individual*> CertificationCandidates(const RunState& state, in
   std::vector<const Individual*> out;
   for (const Individual* c : ranked) {
     if (static_cast<int>(out.size()) >= top) break;
-    if (TargetClassSteps(c->result.gait, target) < kCertifiedMinClassSteps) continue;
+    if (!HasCertifiableSteps(c->result.gait, target)) continue;
     bool seen = false;
     for (const Individual* o : out) seen = seen || o->genome == c->genome;
     if (!seen) out.push_back(c);

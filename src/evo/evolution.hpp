@@ -63,19 +63,25 @@ struct EvolveHooks {
   std::function<bool(const Individual&)> certify;
 };
 
-/// evolution.certify_top's candidates: the run's champion (the fittest ever), then the hall
-/// (state.hall, closest to a cycle first; empty without evolution.certify_hall), then the last
-/// generation's bodies by fitness (highest first; a tie keeps population order), one per distinct
-/// genome, each with at least kCertifiedMinClassSteps class steps that `target` credits
-/// (TargetClassSteps, sim/evaluation.hpp: a search for runners certifies no walker), at most `top`.
-std::vector<const Individual*> CertificationCandidates(const RunState& state, int top, TargetGait target);
-
 /// A certified walker takes at least this many double steps of its class (docs/gaits.md).
 inline constexpr int kCertifiedMinClassSteps = 20;
 
+/// Whether a life has the steps a certificate asks for: at least kCertifiedMinClassSteps class
+/// steps that `target` credits (TargetClassSteps, sim/evaluation.hpp: a search for runners
+/// certifies no walker). The one rule of the hall, the candidates, the stop and the certificate.
+inline bool HasCertifiableSteps(const GaitSummary& gait, TargetGait target) {
+  return TargetClassSteps(gait, target) >= kCertifiedMinClassSteps;
+}
+
+/// evolution.certify_top's candidates: the run's champion (the fittest ever), then the hall
+/// (state.hall, closest to a cycle first; empty without evolution.certify_hall), then the last
+/// generation's bodies by fitness (highest first; a tie keeps population order), one per distinct
+/// genome, each with HasCertifiableSteps for `target`, at most `top`.
+std::vector<const Individual*> CertificationCandidates(const RunState& state, int top, TargetGait target);
+
 /// evolution.stop_certified's candidate in an evaluated generation: of its bodies that were
-/// simulated (not reused: a survivor or a duplicate was judged where it first appeared), with at
-/// least kCertifiedMinClassSteps class steps that `target` credits and a life that repeats at period 1 or 2
+/// simulated (not reused: a survivor or a duplicate was judged where it first appeared), with
+/// HasCertifiableSteps for `target` and a life that repeats at period 1 or 2
 /// (LimitCycle::periodic, within simulation.limit_cycle_tolerance), the one with the smallest
 /// return error at its period, the lowest id on a tie; null if none.
 const Individual* StopCandidate(const Population& generation, TargetGait target);
@@ -86,10 +92,10 @@ const Individual* StopCandidate(const Population& generation, TargetGait target)
 double HallError(const Evaluation& result);
 
 /// evolution.certify_hall: `hall` (best first, at most `size`) with the bodies of `generation`
-/// (evaluated, born in generation `g`) that have at least kCertifiedMinClassSteps class steps
-/// that `target` credits merged in, ordered by HallError and then by id (the earlier body first),
-/// one per distinct genome (the first kept), cut to `size`. A pure function of its arguments: the same hall for any number
-/// of workers, and after a resume, which reads the hall back from the checkpoint.
+/// (evaluated, born in generation `g`) with HasCertifiableSteps for `target` merged in, ordered by
+/// HallError and then by id (the earlier body first), one per distinct genome (the first kept),
+/// cut to `size`. A pure function of its arguments: the same hall for any number of workers, and
+/// after a resume, which reads the hall back from the checkpoint.
 void UpdateHall(std::vector<HallEntry>& hall, const Population& generation, int g, int size, TargetGait target);
 
 /// Runs (or resumes) an evolution, its evaluations on `backend` (threads or MPI ranks; the results

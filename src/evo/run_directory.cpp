@@ -169,8 +169,7 @@ class CheckpointReader {
 /// The checkpoint's "hall" (evolution.certify_hall) into state.hall, checked against what a run of
 /// `config` could have written: at most certify_hall entries, each a valid individual born in a
 /// generation 0..state.generation (its id in that generation's range when generations have `p`
-/// individuals, p > 0), a body of at least kCertifiedMinClassSteps class steps that
-/// fitness.target_gait credits (TargetClassSteps), genomes
+/// individuals, p > 0), a body with HasCertifiableSteps for fitness.target_gait, genomes
 /// distinct, in UpdateHall's order. The CSV check (Resume) then matches each to its row.
 void ReadHall(const CheckpointReader& r, const json& j, const Config& config, std::int64_t p, RunState& state) {
   const int size = config.evolution.certify_hall;
@@ -188,9 +187,9 @@ void ReadHall(const CheckpointReader& r, const json& j, const Config& config, st
     if (ind.id < 0 || (p > 0 && ind.id / p != h.generation)) {
       r.Fail(key + ".individual.id", "is not an id of generation " + std::to_string(h.generation));
     }
-    if (TargetClassSteps(ind.result.gait, config.fitness.target_gait) < kCertifiedMinClassSteps) {
+    if (!HasCertifiableSteps(ind.result.gait, config.fitness.target_gait)) {
       r.Fail(key + ".individual.result", "has fewer than " + std::to_string(kCertifiedMinClassSteps) +
-                                             " class steps of the target gait: not a walker the hall keeps");
+                                             " class steps of the target gait: not a body the hall keeps");
     }
     for (const HallEntry& o : state.hall) {
       if (o.individual.genome == ind.genome) r.Fail(key + ".individual.genes", "repeats an earlier entry's genome");

@@ -14,7 +14,7 @@ WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config) {
 
 bool IsCertifiedChampion(const WalkerAnalysis& a, TargetGait target) {
   return IsCertified(a) && (a.fixed_point.period == 1 || a.fixed_point.period == 2) &&
-         TargetClassSteps(a.evaluation.gait, target) >= kCertifiedMinClassSteps;
+         HasCertifiableSteps(a.evaluation.gait, target);
 }
 
 std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target) {

@@ -16,9 +16,8 @@ namespace pdw {
 WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config);
 
 /// A certified gait in the terms: the analysis converged to a period-1 or period-2 orbit
-/// whose multipliers lie inside the unit circle (IsCertified), with at least
-/// kCertifiedMinClassSteps class steps in the life that `target` credits (TargetClassSteps,
-/// sim/evaluation.hpp: fitness.target_gait, so a search for runners certifies no walker).
+/// whose multipliers lie inside the unit circle (IsCertified), in a life with HasCertifiableSteps
+/// for `target` (evo/evolution.hpp; fitness.target_gait, so a search for runners certifies no walker).
 bool IsCertifiedChampion(const WalkerAnalysis& a, TargetGait target);
 
 /// One line for the evolve log: the body's class, class steps, period and max |multiplier|, and
