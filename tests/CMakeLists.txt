@@ -56,7 +56,7 @@ add_executable(core_tests
   refine/launch_refinement_test.cpp
   refine/champion_certification_test.cpp
 )
-target_link_libraries(core_tests PRIVATE pdw::evo pdw::refine pdw::test_support GTest::gtest pdw_options)
+target_link_libraries(core_tests PRIVATE pdw::test_scratch pdw::evo pdw::refine pdw::test_support GTest::gtest pdw_options)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(core_tests PRIVATE ${PDW_TEST_DEFINES})
 add_dependencies(core_tests pdw)

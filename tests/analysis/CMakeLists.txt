@@ -11,6 +11,6 @@ add_executable(analysis_tests
   analysis_json_test.cpp
   bifurcation_csv_test.cpp
 )
-target_link_libraries(analysis_tests PRIVATE pdw::analysis GTest::gtest_main pdw_options)
+target_link_libraries(analysis_tests PRIVATE pdw::test_scratch pdw::analysis GTest::gtest_main pdw_options)
 target_include_directories(analysis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

@@ -129,11 +129,6 @@ fs::path FreshDir(const std::string& name) {
   return testing_support::FreshDir(testing_support::ScratchRoot("pdw_evo_hall_test"), name);
 }
 
-class RemoveScratch : public ::testing::Environment {
-  void TearDown() override { fs::remove_all(testing_support::ScratchRoot("pdw_evo_hall_test")); }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
-
 /// A stand-in certificate, a pure function of the body: it refuses the run's fittest body (the
 /// first candidate, whose fitness is the highest of all) and certifies any other.
 struct RefuseTheFittest {

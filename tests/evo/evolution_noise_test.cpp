@@ -36,11 +36,6 @@ fs::path FreshDir(const std::string& name) {
 }
 
 /// Removes this file's scratch folder (only its tests write there) when all tests are done.
-class RemoveScratch : public ::testing::Environment {
-  void TearDown() override { fs::remove_all(testing_support::ScratchRoot("pdw_evo_noise_test")); }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
-
 EvolveOutcome RunTo(const fs::path& dir, int workers, bool resume = false, int stop_after = -1) {
   std::atomic<bool> stop{false};
   return Evolve(Noisy(), {dir.string(), workers, resume}, stop, [&](const GenerationReport& r) {

@@ -70,11 +70,6 @@ fs::path Dir(const std::string& name) {
   return testing_support::FreshDir(testing_support::ScratchRoot("pdw_evo_stop_certified_test"), name);
 }
 
-class RemoveScratch : public ::testing::Environment {
-  void TearDown() override { fs::remove_all(testing_support::ScratchRoot("pdw_evo_stop_certified_test")); }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
-
 EvolveOutcome RunTo(const Config& c, const fs::path& dir, int workers, const EvolveHooks& hooks, bool resume = false,
                     int stop_after = -1) {
   return testing_support::EvolveOnThreads(c, dir, workers, hooks, resume, stop_after);

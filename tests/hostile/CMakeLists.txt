@@ -3,7 +3,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(hostile_tests hostile_test.cpp sanitizer_test.cpp)
-target_link_libraries(hostile_tests PRIVATE pdw::reports_synthetic GTest::gtest_main pdw_options)
+target_link_libraries(hostile_tests PRIVATE pdw::test_scratch pdw::reports_synthetic GTest::gtest_main pdw_options)
 target_compile_definitions(hostile_tests PRIVATE
   PDW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PDW_BINARY="$<TARGET_FILE:pdw>"

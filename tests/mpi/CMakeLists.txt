@@ -1,7 +1,7 @@
 # mpi_tests: pdw evolve and pdw analyze under mpirun --oversubscribe, and the batch sizes (only when
 # pdw is built with MPI).
 add_executable(mpi_tests ../test_main.cpp mpi_evolve_test.cpp mpi_analyze_test.cpp batch_size_test.cpp launcher_test.cpp)
-target_link_libraries(mpi_tests PRIVATE pdw::mpi pdw::test_support GTest::gtest pdw_options)  # pdw::mpi brings the evaluation seam
+target_link_libraries(mpi_tests PRIVATE pdw::test_scratch pdw::mpi pdw::test_support GTest::gtest pdw_options)  # pdw::mpi brings the evaluation seam
 target_include_directories(mpi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(mpi_tests PRIVATE ${PDW_TEST_DEFINES} PDW_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(mpi_tests pdw)

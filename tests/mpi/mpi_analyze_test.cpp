@@ -34,12 +34,6 @@ fs::path Scratch() {
   return d;
 }
 
-/// Removes this program's scratch folder (only it writes there) when all tests are done.
-class RemoveScratch : public ::testing::Environment {
-  void TearDown() override { fs::remove_all(Scratch()); }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
-
 std::string Read(const fs::path& p) { return pdw::testing_support::ReadFile(p); }
 
 std::string Mpirun(int ranks) { return std::string(PDW_MPIEXEC) + " --oversubscribe -np " + std::to_string(ranks) + " "; }

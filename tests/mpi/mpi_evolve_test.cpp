@@ -62,12 +62,6 @@ fs::path Scratch() {
   return d;
 }
 
-/// Removes this program's scratch folder (only it writes there) when all tests are done.
-class RemoveScratch : public ::testing::Environment {
-  void TearDown() override { fs::remove_all(Scratch()); }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
-
 fs::path WriteConfig(const std::string& name, const char* text) {
   const fs::path p = Scratch() / name;
   std::ofstream(p) << text;

@@ -17,7 +17,7 @@ add_executable(render_tests
   render_signal_test.cpp
 )
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(render_tests PRIVATE pdw::render pdw::evo pdw::test_support GTest::gtest_main PkgConfig::RENDER_TEST_FFMPEG pdw_options)
+target_link_libraries(render_tests PRIVATE pdw::test_scratch pdw::render pdw::evo pdw::test_support GTest::gtest_main PkgConfig::RENDER_TEST_FFMPEG pdw_options)
 target_compile_definitions(render_tests PRIVATE
   PDW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PDW_BINARY="$<TARGET_FILE:pdw>"

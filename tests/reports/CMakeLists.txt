@@ -13,7 +13,7 @@ add_executable(reports_tests
   escape_test.cpp
   process_test.cpp
 )
-target_link_libraries(reports_tests PRIVATE pdw::reports pdw::reports_synthetic GTest::gtest_main pdw_options)
+target_link_libraries(reports_tests PRIVATE pdw::test_scratch pdw::reports pdw::reports_synthetic GTest::gtest_main pdw_options)
 target_include_directories(reports_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(reports_tests PRIVATE PDW_BINARY="$<TARGET_FILE:pdw>" PDW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(reports_tests pdw)

@@ -7,3 +7,10 @@ add_library(pdw::test_support ALIAS pdw_test_support)
 target_include_directories(pdw_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_include_directories(pdw_test_support PRIVATE ${PROJECT_SOURCE_DIR}/src)  # util/fnv1a.hpp (header-only)
 target_link_libraries(pdw_test_support PUBLIC GTest::gtest nlohmann_json::nlohmann_json PRIVATE pdw_options)
+
+# pdw::test_scratch: every test program's scratch files in a folder of its own, removed when its
+# tests pass (scratch_temp.cpp says why). An object library: its one object registers a gtest
+# environment from a static initializer, which a static library would let the linker drop.
+add_library(pdw_test_scratch OBJECT scratch_temp.cpp)
+add_library(pdw::test_scratch ALIAS pdw_test_scratch)
+target_link_libraries(pdw_test_scratch PUBLIC GTest::gtest PRIVATE pdw_options)

@@ -11,7 +11,7 @@ add_executable(validation_tests
   scuffing_test.cpp
   published_walkers_test.cpp
 )
-target_link_libraries(validation_tests PRIVATE pdw::sim GTest::gtest pdw_options)
+target_link_libraries(validation_tests PRIVATE pdw::test_scratch pdw::sim GTest::gtest pdw_options)
 target_include_directories(validation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(validation_tests PRIVATE PDW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${PDW_SANITIZER_TEST_ENV}")

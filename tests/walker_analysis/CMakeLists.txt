@@ -4,7 +4,7 @@ add_executable(walker_analysis_tests
   walker_stride_map_test.cpp
   validation_models_test.cpp
 )
-target_link_libraries(walker_analysis_tests PRIVATE pdw::walker_analysis GTest::gtest_main pdw_options)
+target_link_libraries(walker_analysis_tests PRIVATE pdw::test_scratch pdw::walker_analysis GTest::gtest_main pdw_options)
 target_include_directories(walker_analysis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(walker_analysis_tests PRIVATE ${PDW_TEST_DEFINES})
 # NOTE: a long timeout, not a timed test: the validation models' analyses take 15 s (0.1 ms steps)
