@@ -155,12 +155,19 @@ Figure BifurcationDiagram(const std::string& dir, const AnalysisFigureData& d) {
   gp << Prologue(f.stem, f.title) << "set title " << Quoted(f.title) << "\n"
      << "set xlabel 'slope (degree)'\nset ylabel 'inter-leg angle at touchdown (rad)'\n"
      << "set y2label 'max |multiplier|'\nset ytics nomirror\nset y2tics\n"
-     << "# Columns by name (docs/analysis.md): parameter is in rad.\n"
-     << "plot 'bifurcation.csv' using (column('parameter')*180/pi):(column('stride_variable')) with points pt 7 "
-        "ps 0.5 lc rgb '#1f77b4' title 'returns', \\\n"
-     << "     'bifurcation.csv' using (column('parameter')*180/pi):(column('max_abs')) axes x1y2 with lines lw 2 "
-        "lc rgb '#d62728' title 'max |multiplier|'\n"
-     << Epilogue(f.stem);
+     << "# Columns by name (docs/analysis.md): parameter is in rad.\n";
+  std::vector<std::string> series;
+  if (d.bifurcation.returns) {
+    series.push_back("'bifurcation.csv' using (column('parameter')*180/pi):(column('stride_variable')) with points "
+                     "pt 7 ps 0.5 lc rgb '#1f77b4' title 'returns'");
+  }
+  if (d.bifurcation.branch) {
+    series.push_back("'bifurcation.csv' using (column('parameter')*180/pi):(column('max_abs')) axes x1y2 with lines "
+                     "lw 2 lc rgb '#d62728' title 'max |multiplier|'");
+  }
+  gp << "plot ";
+  for (std::size_t i = 0; i < series.size(); ++i) gp << (i ? ", \\\n     " : "") << series[i];
+  gp << "\n" << Epilogue(f.stem);
   Write(dir, f.stem + ".gp", gp.str());
   return f;
 }
@@ -175,7 +182,7 @@ std::vector<Figure> WriteAnalysisFigures(const std::string& dir, const AnalysisF
   if (!d.contacts.empty()) figures.push_back(GaitDiagram(dir, d));
   if (!d.energy.empty()) figures.push_back(EnergyFigure(dir, d));
   if (!d.springs.empty()) figures.push_back(SpringFigure(dir, d));
-  if (d.bifurcation) figures.push_back(BifurcationDiagram(dir, d));
+  if (d.bifurcation.Any()) figures.push_back(BifurcationDiagram(dir, d));
   return figures;
 }
 

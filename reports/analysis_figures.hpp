@@ -16,6 +16,15 @@
 
 namespace pdw::reports {
 
+/// Which series of a slope sweep's bifurcation.csv have points. NOTE: each series is drawn only when
+/// it has one: gnuplot fails ("all points y2 value undefined") on a series without a valid point,
+/// as in a sweep whose attractor was recorded but whose branch never converged.
+struct BifurcationSeries {
+  bool returns = false;  ///< some recorded return (the attractor's dots)
+  bool branch = false;   ///< some converged fixed point (the max |multiplier| line)
+  bool Any() const { return returns || branch; }
+};
+
 struct AnalysisFigureData {
   std::string title;                                ///< the body's name, shown in every title
   std::vector<std::complex<double>> multipliers;    ///< empty when no orbit was found
@@ -38,7 +47,8 @@ struct AnalysisFigureData {
     double time, left, right;                       ///< (s, m, m): each leg spring's compression, positive shorter
   };
   std::vector<Springs> springs;                     ///< the life, sampled; empty: no spring figure
-  bool bifurcation = false;                         ///< dir holds bifurcation.csv (pdw analyze --sweep)
+  /// What dir's bifurcation.csv (pdw analyze --sweep) holds to draw; nothing: no diagram.
+  BifurcationSeries bifurcation;
 };
 
 /// Every stem WriteAnalysisFigures may write (each as .csv, .gp, .png, .svg), for callers that must

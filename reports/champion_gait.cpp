@@ -37,9 +37,9 @@ std::optional<double> CellNumber(std::string_view cell) {
 /// has as many cells, and each cell is what its column holds (docs/analysis.md). Its cells reach
 /// gnuplot only as data, so this is not about safety: a forged cell (text, inf, a period of -3)
 /// made gnuplot fail after the report had written its other figures, exit 1 with gnuplot's words.
-/// Returns whether the file holds anything to draw: a converged fixed point or a recorded return
-/// (a sweep that found no gait at any slope has neither, and pdw analyze draws no diagram of it).
-bool CheckBifurcationCsv(const std::string& path) {
+/// Returns what the file holds to draw: converged fixed points, recorded returns (a sweep that
+/// found no gait at any slope has neither, and pdw analyze draws no diagram of it).
+BifurcationSeries CheckBifurcationCsv(const std::string& path) {
   std::string header;
   for (const BifurcationColumn& c : kBifurcationColumns) header += (header.empty() ? "" : ",") + std::string(c.name);
   std::ifstream in(path);
@@ -48,7 +48,7 @@ bool CheckBifurcationCsv(const std::string& path) {
     ThrowInputError(path, 1, "header", "is not the header pdw analyze writes (" + header + ")");
   }
   const long columns = static_cast<long>(std::size(kBifurcationColumns));
-  bool drawable = false;
+  BifurcationSeries drawable;
   for (int n = 2; std::getline(in, line); ++n) {
     const long cells = 1 + static_cast<long>(std::count(line.begin(), line.end(), ','));
     if (cells != columns) {
@@ -100,7 +100,8 @@ bool CheckBifurcationCsv(const std::string& path) {
     if (!cell[8].empty()) whole(8, 0, 1e9, "a whole number in [0, 1000000000] or empty");  // return_index
     finite(9, true, -std::numeric_limits<double>::infinity());  // stride_variable
     together(8, 9);
-    drawable = drawable || cell[1] == "1" || !cell[8].empty();
+    drawable.branch = drawable.branch || cell[1] == "1";
+    drawable.returns = drawable.returns || !cell[8].empty();
   }
   return drawable;
 }
@@ -118,7 +119,8 @@ ChampionBody LoadChampionBody(const RunData& run) {
   // error: the report, like pdw analyze, draws no diagram of it (gnuplot failed on its empty plot).
   if (fs::is_regular_file(sweep)) {
     b.swept = true;
-    if (CheckBifurcationCsv(sweep.string())) b.bifurcation_csv = sweep.string();
+    b.bifurcation = CheckBifurcationCsv(sweep.string());
+    if (b.bifurcation.Any()) b.bifurcation_csv = sweep.string();
   }
   return b;
 }
@@ -177,7 +179,7 @@ ChampionGait AnalyzeChampion(const ChampionBody& body) {
   d.contacts = std::move(life.contacts);
   d.energy = std::move(life.energy);
   d.springs = std::move(life.springs);
-  d.bifurcation = !body.bifurcation_csv.empty();
+  d.bifurcation = body.bifurcation;
   return g;
 }
 

@@ -31,6 +31,8 @@ struct ChampionBody {
   std::string bifurcation_csv;
   /// RUN_DIR/analysis/bifurcation.csv exists and is pdw analyze's (with or without a gait to draw).
   bool swept = false;
+  /// What that file holds to draw (nothing when bifurcation_csv is empty).
+  BifurcationSeries bifurcation;
 };
 
 /// Reads the champion's genome the way `pdw render --run RUN --champion` does. Throws InputError

@@ -142,7 +142,8 @@ std::vector<std::string> OutputFiles() {
   return files;
 }
 
-void WriteFigures(const std::string& dir, const BodySource& body, const WalkerAnalysis& a, bool bifurcation) {
+void WriteFigures(const std::string& dir, const BodySource& body, const WalkerAnalysis& a,
+                  reports::BifurcationSeries bifurcation) {
   reports::AnalysisFigureData d;
   d.title = body.label;
   d.multipliers = a.floquet.multipliers;
@@ -193,14 +194,17 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
   if (o.out_given) {
     fs::create_directories(o.out);
     WriteFileAtomically((fs::path(o.out) / "analysis.json").string(), j.dump(2) + "\n");
-    bool bifurcation = false;
+    reports::BifurcationSeries bifurcation;
     if (!slopes.empty()) {
       // NOTE: 80 transients: the reference walker's dominant multiplier 0.82 leaves 1e-7 of a disturbance.
-      const Continuation c = SweepSlope(body.genome, body.config, options, slopes, 80, 16);
+      const Continuation c = SweepSlope(body.genome, body.config, options, a.fixed_point, slopes, 80, 16);
       WriteFileAtomically((fs::path(o.out) / "bifurcation.csv").string(), BifurcationCsv(c));
       // A body with no gait at any slope leaves a header-only table: nothing for gnuplot to draw.
-      for (const ContinuationPoint& p : c.points) bifurcation = bifurcation || p.fixed_point.converged || !p.returns.empty();
-      if (!bifurcation) std::fprintf(stderr, "pdw analyze: no gait at any slope of the sweep; no bifurcation diagram drawn\n");
+      for (const ContinuationPoint& p : c.points) {
+        bifurcation.branch = bifurcation.branch || p.fixed_point.converged;
+        bifurcation.returns = bifurcation.returns || !p.returns.empty();
+      }
+      if (!bifurcation.Any()) std::fprintf(stderr, "pdw analyze: no gait at any slope of the sweep; no bifurcation diagram drawn\n");
     }
     WriteFigures(o.out, body, a, bifurcation);
   }

@@ -182,12 +182,14 @@ std::string EncodeSweepContext(const SweepContext& c) {
   w.Put(o.newton.tolerance);
   w.Put(o.newton.relative_step);
   w.Put(o.newton.max_iterations);
+  w.Put(o.newton.period);
   w.Put(o.transients);
   w.Put(o.returns);
   w.Put(o.stride_variable);
   w.Put(o.period_tolerance);
   w.PutList(c.halves[0]);
   w.PutList(c.halves[1]);
+  w.PutStates({c.guess});
   return std::move(w.bytes);
 }
 
@@ -201,13 +203,16 @@ SweepContext DecodeSweepContext(const std::string& bytes) {
   o.newton.tolerance = r.Get<double>();
   o.newton.relative_step = r.Get<double>();
   o.newton.max_iterations = r.Get<int>();
+  o.newton.period = r.Get<int>();
   o.transients = r.Get<int>();
   o.returns = r.Get<int>();
   o.stride_variable = r.Get<int>();
   o.period_tolerance = r.Get<double>();
   c.halves[0] = r.GetList<double>();
   c.halves[1] = r.GetList<double>();
-  if (r.at != bytes.size()) throw std::invalid_argument("slope sweep context is malformed");
+  const std::vector<Eigen::VectorXd> guess = r.GetStates();
+  if (r.at != bytes.size() || guess.size() != 1) throw std::invalid_argument("slope sweep context is malformed");
+  c.guess = guess[0];
   return c;
 }
 

@@ -131,8 +131,9 @@ struct SweepContext {
   Genome genome;
   Config config;
   int base = -2;
-  ContinuationOptions options;
+  ContinuationOptions options;         ///< options.newton.period: the branch's period
   std::vector<double> halves[2];
+  Eigen::VectorXd guess;               ///< where both halves start, at the body's own slope
 };
 std::string EncodeSweepContext(const SweepContext& c);
 /// Throws as DecodeRobustnessContext.

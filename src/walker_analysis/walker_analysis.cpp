@@ -265,13 +265,13 @@ std::shared_ptr<SweepSetup> DecodeSweep(const std::string& context) {
   return s;
 }
 
-/// Half `index` (0: down, 1: up) of the sweep, continued from the simulated gait; as EncodeContinuation.
+/// Half `index` (0: down, 1: up) of the sweep, continued from s.guess; as EncodeContinuation.
 std::string SweepTrial(const SweepSetup& s, int index) {
   const std::vector<double>& half = s.halves[index];
   if (half.empty()) return EncodeContinuation({});
   const WalkerStrideMap& map = *s.map;
   const StrideMapFamily family = [&map](double slope) { return map.OnSlope(slope).AsStrideMap(); };
-  return EncodeContinuation(Continue(family, half, map.base_state(), s.options));
+  return EncodeContinuation(Continue(family, half, s.guess, s.options));
 }
 
 std::string Verdict(const WalkerAnalysis& a) {
@@ -397,7 +397,8 @@ nlohmann::json ToJson(const WalkerAnalysis& a) {
 }
 
 Continuation SweepSlope(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,
-                        const std::vector<double>& slopes_rad, int transients, int returns) {
+                        const FixedPoint& orbit, const std::vector<double>& slopes_rad, int transients,
+                        int returns) {
   Validate(options);
   const auto map = WalkerStrideMap::FromLife(SpecFor(genome, config), config.simulation, options.base);
   if (!map) return {};
@@ -409,6 +410,15 @@ Continuation SweepSlope(const Genome& genome, const Config& config, const Walker
   c_options.returns = returns;
   c_options.stride_variable = map->section().IndexOf(WalkerSection::kInterLegAngle);  // the step's size
   c_options.period_tolerance = 1e-5;
+  // NOTE: the branch is the analysis's orbit, at its period: started at period 1 from the life's
+  // touchdown, the sweep of a period-2 gait (a planar skip, max |multiplier| 0.44) found no orbit at
+  // any slope, its own included. Without an orbit: the first period asked, from the touchdown.
+  Eigen::VectorXd guess = map->base_state();
+  c_options.newton.period = options.periods.front();
+  if (orbit.converged && orbit.state.size() == guess.size()) {
+    guess = orbit.state;
+    c_options.newton.period = orbit.period;
+  }
   // NOTE: continued outwards from the body's own slope, where the guess (its simulated gait) is a
   // gait: up from there, and down from there, then put back in the order given. Started at one end
   // of the range, the first Newton would start a whole range away from any orbit.
@@ -420,7 +430,7 @@ Continuation SweepSlope(const Genome& genome, const Config& config, const Walker
   RegisterWalkerAnalysisTrials();
   TrialBatch batch;
   batch.kind = kSweepTrials;
-  batch.context = EncodeSweepContext({genome, config, options.base, c_options, {down, up}});
+  batch.context = EncodeSweepContext({genome, config, options.base, c_options, {down, up}, guess});
   batch.count = 2;
   std::vector<std::string> out(2);
   const std::atomic<bool> never{false};

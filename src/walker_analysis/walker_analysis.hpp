@@ -113,9 +113,12 @@ bool IsCertified(const WalkerAnalysis& a);
 /// robustness, verdict}.
 nlohmann::json ToJson(const WalkerAnalysis& a);
 
-/// The slope sweep: the fixed point continued over `slopes_rad` outwards from the body's own slope
-/// (both ways), with the attractor's returns; the points in ascending slope.
+/// The slope sweep: `orbit` (AnalyzeWalker's fixed_point of the body) continued at its period over
+/// `slopes_rad` outwards from the body's own slope (both ways), with the attractor's returns; the
+/// points in ascending slope. An orbit that did not converge starts the branch at the first of
+/// options.periods from the life's touchdown (the map's base state).
 Continuation SweepSlope(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,
-                        const std::vector<double>& slopes_rad, int transients, int returns);
+                        const FixedPoint& orbit, const std::vector<double>& slopes_rad, int transients,
+                        int returns);
 
 }  // namespace pdw

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "core/input_error.hpp"
 #include "champion_gait_support.hpp"
@@ -35,7 +36,7 @@ TEST(ChampionGait, ReferenceWalkerIsTheCertifiedPeriodOneWalkThatAnalyzeFinds) {
   ASSERT_FALSE(d.multipliers.empty());
   EXPECT_NEAR(std::abs(d.multipliers[0]), g.max_abs, 1e-12);
   EXPECT_NEAR(d.fixed_value, d.returns.back(), 1e-3) << "the life settles on the orbit";
-  EXPECT_FALSE(d.bifurcation);
+  EXPECT_FALSE(d.bifurcation.Any());
 }
 
 TEST(ChampionGait, EnergyAndSpringSamplesAreTheLifesOwn) {
@@ -144,6 +145,46 @@ TEST(ChampionGait, ReportShowsClassCertificateAndEveryFigureThenTheSweepItFinds)
   BuildReport({run.string()}, out.string(), options);
   EXPECT_FALSE(fs::exists(gait / "bifurcation.png"));
   EXPECT_FALSE(fs::exists(gait / "bifurcation.csv"));
+}
+
+// A sweep whose attractor was recorded at every slope but whose branch never converged (a
+// period-2 gait continued at period 1 left such a file), and one whose branch converged while
+// every attractor fell: each is drawn with the series it has. Asked to draw both, gnuplot fails on
+// the series without a point ("all points y2 value undefined!").
+TEST(ChampionGait, ASweepWithOneSeriesIsDrawnWithThatSeriesAlone) {
+  const fs::path run = ReferenceRun("one_series", 10);
+  const fs::path out = run.parent_path() / "report";
+  const fs::path gait = out / "walker_run" / "gait";
+  ReportOptions options;
+  options.render = false;
+  fs::create_directories(run / kRunAnalysisDir);
+  for (const bool branch : {false, true}) {
+    Continuation c;
+    for (int i = 0; i < 3; ++i) {
+      ContinuationPoint p;
+      p.parameter = (4.0 + i) * M_PI / 180.0;
+      p.fixed_point.period = 1;
+      if (branch) {
+        p.fixed_point.converged = true;
+        p.floquet.multipliers = {{0.5 + 0.2 * i, 0.0}};
+        p.floquet.max_abs = 0.5 + 0.2 * i;
+        p.floquet.stable = true;
+        p.fell = true;
+      } else {
+        p.fixed_point.residual = std::numeric_limits<double>::infinity();
+        p.attractor_period = 2;
+        p.returns = {0.40 + 0.01 * i, 0.46, 0.40 + 0.01 * i, 0.46};
+      }
+      c.points.push_back(p);
+    }
+    fs::remove(run / kRunAnalysisDir / "bifurcation.csv");
+    WriteText(run / kRunAnalysisDir / "bifurcation.csv", BifurcationCsv(c));
+    BuildReport({run.string()}, out.string(), options);
+    EXPECT_GT(fs::file_size(gait / "bifurcation.png"), 30u) << "branch " << branch;
+    const std::string gp = ReadText(gait / "bifurcation.gp");
+    EXPECT_EQ(gp.find("column('max_abs')") != std::string::npos, branch) << gp;
+    EXPECT_EQ(gp.find("column('stride_variable')") != std::string::npos, !branch) << gp;
+  }
 }
 
 TEST(ChampionGait, ASweepFileThatIsNotPdwAnalyzesStopsTheReportBeforeItWrites) {

@@ -129,6 +129,31 @@ TEST(WalkerAnalysis, TheRunnerIsNotCertified) {
   EXPECT_NE(a.verdict.find("no periodic orbit"), std::string::npos) << a.verdict;
 }
 
+// The slope sweep continues the analysis's own orbit at its period. A planar body of the runner
+// search on a stable period-2 orbit (data/planar_period2.*): started, as the sweep once was, at
+// period 1 from the life's touchdown, Newton found no orbit at the body's own slope (measured), so
+// the sweep reported no gait where the analysis had just certified one.
+TEST(WalkerAnalysis, TheSlopeSweepContinuesAPeriodTwoOrbitAtItsPeriod) {
+  const Config c = LoadConfig(testing_support::SourcePath("tests/walker_analysis/data/planar_period2.yaml"));
+  const Genome g = LoadGenome(testing_support::SourcePath("tests/walker_analysis/data/planar_period2.json"), c);
+  WalkerAnalysisOptions o;
+  o.robustness = false;
+  const WalkerAnalysis a = AnalyzeWalker(g, c, o);
+  ASSERT_TRUE(a.fixed_point.converged);
+  ASSERT_EQ(a.fixed_point.period, 2);
+  ASSERT_TRUE(IsCertified(a));
+  const double own = ToSi(Gene::slope, g[Gene::slope]);  // rad, as the sweep takes it
+  const Continuation sweep = SweepSlope(g, c, o, a.fixed_point, {own}, 8, 8);
+  ASSERT_EQ(sweep.points.size(), 1u);
+  const ContinuationPoint& p = sweep.points[0];
+  ASSERT_TRUE(p.fixed_point.converged) << p.fixed_point.failure;
+  EXPECT_EQ(p.fixed_point.period, 2);
+  // The same orbit on the same map: Newton starts on it and stays (within its tolerance).
+  EXPECT_LT((p.fixed_point.state - a.fixed_point.state).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_NEAR(p.floquet.max_abs, a.floquet.max_abs, 1e-6);
+  EXPECT_EQ(p.attractor_period, 2);  // and the attractor from it repeats every second stride
+}
+
 TEST(WalkerAnalysis, RobustnessIsTheSameForAnyNumberOfThreads) {
   WalkerAnalysisOptions o;
   o.basin_samples = o.build_samples = o.slope_samples = 4;
