@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -30,7 +31,7 @@ namespace fs = std::filesystem;
 
 struct AnalyzeOptions {
   BodySourceOptions source;
-  bool json = false, no_robustness = false;
+  bool json = false, no_robustness = false, half_step = false;
   std::string out, sweep;
   // NOTE: whether --out and --sweep were given, not whether their text is empty: `--out ""` and
   // `--sweep ""` are refused (an empty path, a sweep without slopes), not taken as left out.
@@ -188,9 +189,31 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
     options.fallback_steps = {};
   }
   const WalkerAnalysis a = AnalyzeWalker(body.genome, body.config, options);
-  const nlohmann::json j = ToJson(a);
-  if (o.json) std::cout << j.dump(2) << "\n";
-  else PrintText(body, a);
+  nlohmann::json j = ToJson(a);
+  std::optional<WalkerAnalysis> half;
+  if (o.half_step) {
+    // NOTE: the step grid is part of the model: a touchdown is seen at the first step after it, so
+    // an orbit can belong to the grid (docs/search.md: a planar period-2 orbit certified at 1 ms is
+    // not there at 0.5 ms, while the reference walker's multiplier converges with the step).
+    Config finer = body.config;
+    finer.world.time_step /= 2;
+    WalkerAnalysisOptions h = options;
+    h.robustness = false;
+    half = AnalyzeWalker(body.genome, finer, h);
+    j["half_step"] = ToJson(*half);
+    j["half_step"]["time_step"] = finer.world.time_step;
+  }
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    PrintText(body, a);
+    if (half) {
+      std::printf("at half the time step (%.4g s): %s\n", body.config.world.time_step / 2, half->verdict.c_str());
+      std::printf("certificate: %s\n", !IsCertified(a)       ? "none at the config's step"
+                                        : IsCertified(*half) ? "holds at both steps"
+                                                             : "does not hold at half the step (a gait of the step grid)");
+    }
+  }
   if (o.out_given) {
     fs::create_directories(o.out);
     WriteFileAtomically((fs::path(o.out) / "analysis.json").string(), j.dump(2) + "\n");
@@ -248,6 +271,8 @@ void AddAnalyzeCommand(CLI::App& app, Action& action) {
                    "When the robustness pushes act: a fraction [0, 1) of the stride after foot A's touchdown", 0.0, 1.0)
       ->capture_default_str();
   cmd->add_flag("--no-robustness", opt->no_robustness, "Skip the robustness estimates (the costly part)");
+  cmd->add_flag("--half-step", opt->half_step,
+                "Analyse the body again at half the world's time step (no robustness): a certified gait of the body holds at both");
   cmd->callback([opt, cmd, &action] {
     opt->out_given = cmd->count("--out") > 0;
     opt->sweep_given = cmd->count("--sweep") > 0;

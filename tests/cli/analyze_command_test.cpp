@@ -34,6 +34,30 @@ std::filesystem::path TempDir(const std::string& name) {
 
 bool OneLine(const std::string& s) { return std::count(s.begin(), s.end(), '\n') == 1; }
 
+// --half-step: the planar period-2 orbit of the runner search is certified at the search's 1 ms
+// step and gone at 0.5 ms (docs/search.md), so the two analyses must differ; were the flag to
+// analyse at the same step, or not at all, this fails.
+TEST(AnalyzeCommand, HalfTheTimeStepTellsAGaitOfTheStepGridFromOneOfTheBody) {
+  const std::string body = "--config " + kSrc + "/tests/walker_analysis/data/planar_period2.yaml --genome " + kSrc +
+                           "/tests/walker_analysis/data/planar_period2.json --no-robustness --half-step";
+  const CommandResult r = Pdw("analyze " + body + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["certified"].get<bool>());
+  EXPECT_EQ(j["fixed_point"]["period"], 2);
+  ASSERT_TRUE(j.contains("half_step")) << r.out;
+  const auto& h = j["half_step"];
+  EXPECT_DOUBLE_EQ(h["time_step"].get<double>(), 0.0005);
+  EXPECT_FALSE(h["certified"].get<bool>()) << h["verdict"];
+  EXPECT_FALSE(h["fixed_point"]["converged"].get<bool>());
+  EXPECT_EQ(h["robustness"], nullptr);
+  // The same, as text: the verdict at each step and what it means for the certificate.
+  const CommandResult t = Pdw("analyze " + body);
+  ASSERT_EQ(t.code, 0) << t.out;
+  EXPECT_NE(t.out.find("at half the time step (0.0005 s): run: no periodic orbit found"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("certificate: does not hold at half the step"), std::string::npos) << t.out;
+}
+
 TEST(AnalyzeCommand, TheReferenceWalkerIsACertifiedWalk) {
   const auto out = TempDir("ref");
   const CommandResult r = Pdw("analyze " + kRef + " --json --no-robustness --out " + out.string());
