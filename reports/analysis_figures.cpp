@@ -149,25 +149,31 @@ Figure BifurcationDiagram(const std::string& dir, const AnalysisFigureData& d) {
   Figure f{"bifurcation", "Bifurcation diagram over the slope: " + d.title,
            "The inter-leg angle at each recorded touchdown after the transients, against the slope (dots: "
            "one per slope on a period-1 gait, two past a period doubling, a smear in chaos), and the "
-           "largest |multiplier| of the continued orbit (line, right axis; above 1 it is unstable).",
+           "largest |multiplier| of the continued orbit (line, on the right axis beside the dots; above 1 it "
+           "is unstable).",
            {"bifurcation.csv"}};
+  const std::string returns =
+      "'bifurcation.csv' using (column('parameter')*180/pi):(column('stride_variable')) with points pt 7 ps 0.5 "
+      "lc rgb '#1f77b4' title 'returns'";
+  const std::string branch =
+      "'bifurcation.csv' using (column('parameter')*180/pi):(column('max_abs')) with lines lw 2 "
+      "lc rgb '#d62728' title 'max |multiplier|'";
   std::ostringstream gp;
   gp << Prologue(f.stem, f.title) << "set title " << Quoted(f.title) << "\n"
-     << "set xlabel 'slope (degree)'\nset ylabel 'inter-leg angle at touchdown (rad)'\n"
-     << "set y2label 'max |multiplier|'\nset ytics nomirror\nset y2tics\n"
+     << "set xlabel 'slope (degree)'\n"
      << "# Columns by name (docs/analysis.md): parameter is in rad.\n";
-  std::vector<std::string> series;
-  if (d.bifurcation.returns) {
-    series.push_back("'bifurcation.csv' using (column('parameter')*180/pi):(column('stride_variable')) with points "
-                     "pt 7 ps 0.5 lc rgb '#1f77b4' title 'returns'");
+  // NOTE: a series only where the file has points (gnuplot fails on one without), and each axis
+  // only for a series on it: alone, the branch's line is on the left axis.
+  if (d.bifurcation.returns && d.bifurcation.branch) {
+    gp << "set ylabel 'inter-leg angle at touchdown (rad)'\nset y2label 'max |multiplier|'\n"
+       << "set ytics nomirror\nset y2tics\n"
+       << "plot " << returns << ", \\\n     " << branch << " axes x1y2\n";
+  } else if (d.bifurcation.returns) {
+    gp << "set ylabel 'inter-leg angle at touchdown (rad)'\nplot " << returns << "\n";
+  } else {
+    gp << "set ylabel 'max |multiplier|'\nplot " << branch << "\n";
   }
-  if (d.bifurcation.branch) {
-    series.push_back("'bifurcation.csv' using (column('parameter')*180/pi):(column('max_abs')) axes x1y2 with lines "
-                     "lw 2 lc rgb '#d62728' title 'max |multiplier|'");
-  }
-  gp << "plot ";
-  for (std::size_t i = 0; i < series.size(); ++i) gp << (i ? ", \\\n     " : "") << series[i];
-  gp << "\n" << Epilogue(f.stem);
+  gp << Epilogue(f.stem);
   Write(dir, f.stem + ".gp", gp.str());
   return f;
 }

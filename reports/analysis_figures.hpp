@@ -21,7 +21,7 @@ namespace pdw::reports {
 /// as in a sweep whose attractor was recorded but whose branch never converged.
 struct BifurcationSeries {
   bool returns = false;  ///< some recorded return (the attractor's dots)
-  bool branch = false;   ///< some converged fixed point (the max |multiplier| line)
+  bool branch = false;   ///< some multipliers of the branch (the max |multiplier| line: max_abs's cells)
   bool Any() const { return returns || branch; }
 };
 

@@ -37,7 +37,7 @@ std::optional<double> CellNumber(std::string_view cell) {
 /// has as many cells, and each cell is what its column holds (docs/analysis.md). Its cells reach
 /// gnuplot only as data, so this is not about safety: a forged cell (text, inf, a period of -3)
 /// made gnuplot fail after the report had written its other figures, exit 1 with gnuplot's words.
-/// Returns what the file holds to draw: converged fixed points, recorded returns (a sweep that
+/// Returns what the file holds to draw: multipliers of the branch, recorded returns (a sweep that
 /// found no gait at any slope has neither, and pdw analyze draws no diagram of it).
 BifurcationSeries CheckBifurcationCsv(const std::string& path) {
   std::string header;
@@ -100,7 +100,7 @@ BifurcationSeries CheckBifurcationCsv(const std::string& path) {
     if (!cell[8].empty()) whole(8, 0, 1e9, "a whole number in [0, 1000000000] or empty");  // return_index
     finite(9, true, -std::numeric_limits<double>::infinity());  // stride_variable
     together(8, 9);
-    drawable.branch = drawable.branch || cell[1] == "1";
+    drawable.branch = drawable.branch || !cell[4].empty();  // the line plots max_abs
     drawable.returns = drawable.returns || !cell[8].empty();
   }
   return drawable;

@@ -192,9 +192,10 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
   nlohmann::json j = ToJson(a);
   std::optional<WalkerAnalysis> half;
   if (o.half_step) {
-    // NOTE: the step grid is part of the model: a touchdown is seen at the first step after it, so
-    // an orbit can belong to the grid (docs/search.md: a planar period-2 orbit certified at 1 ms is
-    // not there at 0.5 ms, while the reference walker's multiplier converges with the step).
+    // NOTE: the step is part of the model (the integrator's error, the contact and springs built
+    // from it, the life whose touchdown seeds Newton), so an orbit can be the grid's: a planar
+    // period-2 orbit certified at 1 ms is gone at 0.5 ms, while the reference walker's multiplier
+    // converges with the step (docs/analysis.md, docs/search.md).
     Config finer = body.config;
     finer.world.time_step /= 2;
     WalkerAnalysisOptions h = options;
@@ -209,9 +210,10 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
     PrintText(body, a);
     if (half) {
       std::printf("at half the time step (%.4g s): %s\n", body.config.world.time_step / 2, half->verdict.c_str());
-      std::printf("certificate: %s\n", !IsCertified(a)       ? "none at the config's step"
-                                        : IsCertified(*half) ? "holds at both steps"
-                                                             : "does not hold at half the step (a gait of the step grid)");
+      const char* both = !IsCertified(a)       ? "none at the config's step"
+                         : IsCertified(*half) ? "certified at both steps"
+                                              : "certified at the config's step only (an orbit of the step grid)";
+      std::printf("orbit: %s\n", both);
     }
   }
   if (o.out_given) {
@@ -220,14 +222,16 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
     reports::BifurcationSeries bifurcation;
     if (!slopes.empty()) {
       // NOTE: 80 transients: the reference walker's dominant multiplier 0.82 leaves 1e-7 of a disturbance.
-      const Continuation c = SweepSlope(body.genome, body.config, options, a.fixed_point, slopes, 80, 16);
+      const Continuation c = SweepSlope(body.genome, body.config, options, a, slopes, 80, 16);
       WriteFileAtomically((fs::path(o.out) / "bifurcation.csv").string(), BifurcationCsv(c));
       // A body with no gait at any slope leaves a header-only table: nothing for gnuplot to draw.
       for (const ContinuationPoint& p : c.points) {
-        bifurcation.branch = bifurcation.branch || p.fixed_point.converged;
+        bifurcation.branch = bifurcation.branch || !p.floquet.multipliers.empty();  // max_abs's cells
         bifurcation.returns = bifurcation.returns || !p.returns.empty();
       }
-      if (!bifurcation.Any()) std::fprintf(stderr, "pdw analyze: no gait at any slope of the sweep; no bifurcation diagram drawn\n");
+      if (!bifurcation.Any()) {
+        std::fprintf(stderr, "pdw analyze: no gait at any slope of the sweep; no bifurcation diagram drawn\n");
+      }
     }
     WriteFigures(o.out, body, a, bifurcation);
   }
@@ -272,7 +276,8 @@ void AddAnalyzeCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_flag("--no-robustness", opt->no_robustness, "Skip the robustness estimates (the costly part)");
   cmd->add_flag("--half-step", opt->half_step,
-                "Analyse the body again at half the world's time step (no robustness): a certified gait of the body holds at both");
+                "Analyse the body again at half the world's time step (no robustness): a gait of the body, "
+                "not of the step grid, is certified at both");
   cmd->callback([opt, cmd, &action] {
     opt->out_given = cmd->count("--out") > 0;
     opt->sweep_given = cmd->count("--sweep") > 0;

@@ -397,7 +397,7 @@ nlohmann::json ToJson(const WalkerAnalysis& a) {
 }
 
 Continuation SweepSlope(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,
-                        const FixedPoint& orbit, const std::vector<double>& slopes_rad, int transients,
+                        const WalkerAnalysis& analysis, const std::vector<double>& slopes_rad, int transients,
                         int returns) {
   Validate(options);
   const auto map = WalkerStrideMap::FromLife(SpecFor(genome, config), config.simulation, options.base);
@@ -411,15 +411,20 @@ Continuation SweepSlope(const Genome& genome, const Config& config, const Walker
   c_options.stride_variable = map->section().IndexOf(WalkerSection::kInterLegAngle);  // the step's size
   c_options.period_tolerance = 1e-5;
   // NOTE: the branch is the analysis's orbit, at its period: started at period 1 from the life's
-  // touchdown, the sweep of a period-2 gait (a planar skip, max |multiplier| 0.44) found no orbit at
-  // any slope, its own included. Without an orbit: the first period asked, from the touchdown.
+  // touchdown, the sweep of a planar period-2 gait (max |multiplier| 0.443) found no orbit at any
+  // slope, its own included. The step too: an orbit found only with a fallback step is not found
+  // again with the first. Without an orbit: the first period asked, from the touchdown.
   Eigen::VectorXd guess = map->base_state();
   c_options.newton.period = options.periods.front();
-  if (orbit.converged && orbit.state.size() == guess.size()) {
+  if (const FixedPoint& orbit = analysis.fixed_point; orbit.converged) {
+    if (orbit.state.size() != guess.size()) {
+      throw std::invalid_argument("SweepSlope: the analysis is not of this genome and config");
+    }
     guess = orbit.state;
     c_options.newton.period = orbit.period;
+    if (analysis.relative_step > 0) c_options.newton.relative_step = analysis.relative_step;
   }
-  // NOTE: continued outwards from the body's own slope, where the guess (its simulated gait) is a
+  // NOTE: continued outwards from the body's own slope, where the guess (its orbit) is a
   // gait: up from there, and down from there, then put back in the order given. Started at one end
   // of the range, the first Newton would start a whole range away from any orbit.
   const double own = map->spec().slope;

@@ -113,12 +113,13 @@ bool IsCertified(const WalkerAnalysis& a);
 /// robustness, verdict}.
 nlohmann::json ToJson(const WalkerAnalysis& a);
 
-/// The slope sweep: `orbit` (AnalyzeWalker's fixed_point of the body) continued at its period over
-/// `slopes_rad` outwards from the body's own slope (both ways), with the attractor's returns; the
-/// points in ascending slope. An orbit that did not converge starts the branch at the first of
-/// options.periods from the life's touchdown (the map's base state).
+/// The slope sweep: `analysis`'s orbit (AnalyzeWalker of the same genome and config) continued at
+/// its period, with the difference step that found it, over `slopes_rad` outwards from the body's
+/// own slope (both ways), with the attractor's returns; the points in ascending slope. Without an
+/// orbit the branch starts at the first of options.periods (1 by default) from the life's
+/// touchdown (the map's base state), with options.relative_step.
 Continuation SweepSlope(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,
-                        const FixedPoint& orbit, const std::vector<double>& slopes_rad, int transients,
+                        const WalkerAnalysis& analysis, const std::vector<double>& slopes_rad, int transients,
                         int returns);
 
 }  // namespace pdw

@@ -55,7 +55,7 @@ TEST(AnalyzeCommand, HalfTheTimeStepTellsAGaitOfTheStepGridFromOneOfTheBody) {
   const CommandResult t = Pdw("analyze " + body);
   ASSERT_EQ(t.code, 0) << t.out;
   EXPECT_NE(t.out.find("at half the time step (0.0005 s): run: no periodic orbit found"), std::string::npos) << t.out;
-  EXPECT_NE(t.out.find("certificate: does not hold at half the step"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("orbit: certified at the config's step only"), std::string::npos) << t.out;
 }
 
 TEST(AnalyzeCommand, TheReferenceWalkerIsACertifiedWalk) {

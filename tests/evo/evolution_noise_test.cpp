@@ -35,7 +35,6 @@ fs::path FreshDir(const std::string& name) {
   return testing_support::FreshDir(testing_support::ScratchRoot("pdw_evo_noise_test"), name);
 }
 
-/// Removes this file's scratch folder (only its tests write there) when all tests are done.
 EvolveOutcome RunTo(const fs::path& dir, int workers, bool resume = false, int stop_after = -1) {
   std::atomic<bool> stop{false};
   return Evolve(Noisy(), {dir.string(), workers, resume}, stop, [&](const GenerationReport& r) {

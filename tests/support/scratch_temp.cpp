@@ -11,6 +11,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>  // program_invocation_short_name (glibc)
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -30,6 +35,12 @@ class ScratchTemp : public testing::Environment {
     if (ec) return;  // no temporary directory at all: the tests will say so themselves
     std::string pattern = (parent / "pdw_tests_XXXXXX").string();
     if (mkdtemp(pattern.data()) == nullptr) return;
+    // NOTE: /tmp's own mode (everyone, sticky), not mkdtemp's 0700: the hostile corpus runs pdw as
+    // `nobody` when the tests run as root, in folders inside this one.
+    if (chmod(pattern.c_str(), 01777) != 0) {
+      rmdir(pattern.c_str());
+      return;
+    }
     dir_ = pattern;
     if (const char* old = std::getenv("TMPDIR")) old_ = old;
     setenv("TMPDIR", dir_.c_str(), 1);
@@ -57,13 +68,21 @@ class ScratchTemp : public testing::Environment {
 // gtest's documented way to register an environment from outside main (gtest_main's included).
 [[maybe_unused]] testing::Environment* const kScratchTemp = testing::AddGlobalTestEnvironment(new ScratchTemp);
 
-}  // namespace
+// That the environment ran in this program: its tests see a folder of the program's own. Named
+// after the program (ScratchTemp.core_tests, ...), so that the eight programs that link this file
+// give eight distinct ctest names.
+class ScratchTempIsThisProgramsOwn : public testing::Test {
+  void TestBody() override {
+    const std::filesystem::path tmp = std::filesystem::temp_directory_path();
+    EXPECT_EQ(tmp.filename().string().rfind("pdw_tests_", 0), 0u) << tmp;
+    EXPECT_TRUE(std::filesystem::is_directory(tmp)) << tmp;
+  }
+};
 
-// In every program that links this file: would fail if the environment were not registered (the
-// object dropped by the linker, or this file left out of a program's link).
-TEST(ScratchTemp, ThisProgramWritesIntoAFolderOfItsOwn) {
-  const std::filesystem::path tmp = std::filesystem::temp_directory_path();
-  EXPECT_EQ(tmp.filename().string().rfind("pdw_tests_", 0), 0u) << tmp;
-  EXPECT_TRUE(std::filesystem::is_directory(tmp)) << tmp;
-  EXPECT_NE(std::getenv("TMPDIR"), nullptr);
-}
+[[maybe_unused]] const bool kScratchTempTest = [] {
+  testing::RegisterTest("ScratchTemp", program_invocation_short_name, nullptr, nullptr, __FILE__, __LINE__,
+                        []() -> testing::Test* { return new ScratchTempIsThisProgramsOwn; });
+  return true;
+}();
+
+}  // namespace

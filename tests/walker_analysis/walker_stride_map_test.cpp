@@ -143,7 +143,7 @@ TEST(WalkerAnalysis, TheSlopeSweepContinuesAPeriodTwoOrbitAtItsPeriod) {
   ASSERT_EQ(a.fixed_point.period, 2);
   ASSERT_TRUE(IsCertified(a));
   const double own = ToSi(Gene::slope, g[Gene::slope]);  // rad, as the sweep takes it
-  const Continuation sweep = SweepSlope(g, c, o, a.fixed_point, {own}, 8, 8);
+  const Continuation sweep = SweepSlope(g, c, o, a, {own}, 8, 8);
   ASSERT_EQ(sweep.points.size(), 1u);
   const ContinuationPoint& p = sweep.points[0];
   ASSERT_TRUE(p.fixed_point.converged) << p.fixed_point.failure;
