@@ -92,10 +92,13 @@ int RunEvolution(const EvolveArgs& args, EvaluationBackend& backend) {
     // evolution.certify_top: the gait analysis of each candidate, on this thread (a few hundred
     // strides each; docs/search.md, "The certified champion").
     hooks.certify = [&config](const Individual& ind) {
-      const WalkerAnalysis a = CertifyingAnalysis(ind.genome, config);
-      std::fprintf(stderr, "pdw evolve: certifying body %lld (fitness %.6g): %s\n", static_cast<long long>(ind.id),
-                   ind.result.fitness, CertificationSummary(a, config.fitness.target_gait).c_str());
-      return IsCertifiedChampion(a, config.fitness.target_gait);
+      std::vector<std::string> log;
+      const bool certified = CertifyChampion(ind.genome, config, &log);
+      for (const std::string& line : log) {
+        std::fprintf(stderr, "pdw evolve: certifying body %lld (fitness %.6g): %s\n", static_cast<long long>(ind.id),
+                     ind.result.fitness, line.c_str());
+      }
+      return certified;
     };
   }
   const EvolveOutcome r = Evolve(config, o, backend, g_stop, hooks);

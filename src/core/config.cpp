@@ -506,6 +506,7 @@ std::string ToYaml(const Config& c) {
   if (c.evolution.portfolio_cmaes_bodies == defaults.portfolio_cmaes_bodies) writer.omit_keys.push_back("portfolio_cmaes_bodies");
   if (c.evolution.refine_top == defaults.refine_top) writer.omit_keys.push_back("refine_top");
   if (c.fitness.target_gait == FitnessDef{}.target_gait) writer.omit_keys.push_back("target_gait");
+  if (!c.evolution.certify_half_step) writer.omit_keys.push_back("certify_half_step");
   Config copy = c;  // the visitor takes fields by reference; writing never changes them
   VisitConfigFields(copy, writer);
   y << YAML::Key << "genes" << YAML::Value << YAML::BeginMap;

@@ -30,4 +30,16 @@ std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target) {
   return line;
 }
 
+bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std::string>* log) {
+  const TargetGait target = config.fitness.target_gait;
+  const WalkerAnalysis a = CertifyingAnalysis(genome, config);
+  if (log) log->push_back(CertificationSummary(a, target));
+  if (!IsCertifiedChampion(a, target) || !config.evolution.certify_half_step) return IsCertifiedChampion(a, target);
+  Config finer = config;
+  finer.world.time_step /= 2;
+  const WalkerAnalysis half = CertifyingAnalysis(genome, finer);
+  if (log) log->push_back("at half the step: " + CertificationSummary(half, target));
+  return IsCertifiedChampion(half, target);
+}
+
 }  // namespace pdw

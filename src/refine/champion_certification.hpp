@@ -4,6 +4,7 @@
 // lives here, in pdw::refine, because pdw::walker_analysis is built on pdw::evo, which cannot call it.
 
 #include <string>
+#include <vector>
 
 #include "core/config.hpp"
 #include "core/genome.hpp"
@@ -23,5 +24,11 @@ bool IsCertifiedChampion(const WalkerAnalysis& a, TargetGait target);
 /// One line for the evolve log: the body's class, class steps, period and max |multiplier|, and
 /// whether IsCertifiedChampion(a, target) holds.
 std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target);
+
+/// The certify hook's judgement of a body (evolution.certify_top, stop_certified): IsCertifiedChampion
+/// of CertifyingAnalysis for fitness.target_gait, and with evolution.certify_half_step the same at
+/// half world.time_step (made only when the first certifies). `log` receives one
+/// CertificationSummary line per analysis made, the half step's prefixed "at half the step: ".
+bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std::string>* log = nullptr);
 
 }  // namespace pdw

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "evo/evolution.hpp"
 #include "evo/evolve_fixtures.hpp"
@@ -38,6 +40,30 @@ TEST(ChampionCertification, CertifiesTheReferenceWalker) {
   EXPECT_FALSE(a.robustness.has_value()) << "certification skips the robustness estimates";
   EXPECT_NE(CertificationSummary(a, TargetGait::kAny).find("walk, "), std::string::npos)
       << CertificationSummary(a, TargetGait::kAny);
+}
+
+// evolution.certify_half_step: the reference walker's orbit is the body's (certified at 1 and 0.5
+// ms), the quick job's seed-4 walker's is the step grid's (certified at 1 ms only; docs/search.md).
+// Would fail were the half-step analysis not made, made at the same step, or its verdict ignored.
+TEST(ChampionCertification, AtHalfTheStepTooTheReferenceWalkerStaysAndTheQuickJobsSeedFourGoes) {
+  Config reference = ReferenceConfig();
+  reference.evolution.certify_half_step = true;
+  std::vector<std::string> log;
+  EXPECT_TRUE(CertifyChampion(ReferenceGenome(reference), reference, &log));
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_EQ(log[1].rfind("at half the step: walk, ", 0), 0u) << log[1];
+
+  Config quick = LoadConfig(testing_support::SourcePath("configs/quick.yaml"));
+  const Genome walker = LoadGenome(testing_support::SourcePath("tests/refine/data/quick_seed4.json"), quick);
+  log.clear();
+  EXPECT_TRUE(CertifyChampion(walker, quick, &log)) << "certified at the search's step";
+  EXPECT_EQ(log.size(), 1u) << "no second analysis without the option";
+  quick.evolution.certify_half_step = true;
+  log.clear();
+  EXPECT_FALSE(CertifyChampion(walker, quick, &log));
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_NE(log[0].find(", certified"), std::string::npos) << log[0];
+  EXPECT_NE(log[1].find("not certified"), std::string::npos) << log[1];
 }
 
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {
