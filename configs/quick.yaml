@@ -9,12 +9,13 @@
 # reward). The first certified gait ends the run (stop_certified: after each generation its new
 # walker closest to a cycle is analysed, and a certified one is the champion); otherwise the
 # certified champion at the end (certify_top 8 of the fittest ever, then the hall of the run's 8
-# walkers closest to a cycle, certify_hall 8). Measured (docs/search.md, "Measured on the quick job:
-# the budget (session 9)"): seeds 1 to 5 all end on a certified walker, period 1 (seed 1: max
-# |multiplier| 0.857 and 2: 0.834 by CMA-ES; 3: 0.793 and 4, the demo's: 0.821 by the GA; 5: 0.934
-# by CMA-ES), within their first 15,360 bodies; over seeds 1 to 15, 9 of 15 (with 15,360 bodies,
-# session 8's budget, 7). A seed that finds no walker spends the whole budget: at most 107 s of wall
-# time on 2 idle cores (seed 7, --workers 2), so the evolution stays within 2 minutes.
+# walkers closest to a cycle, certify_hall 8). A certificate counts only if it holds at half the
+# time step too (certify_half_step: at 1 ms alone, 7 of the 9 walkers of session 9 were orbits of
+# the step grid). Measured (docs/search.md, "the certificates at half the time step"): seeds 1 to 5
+# all end on a walker certified at 1 and 0.5 ms, period 1 (max |multiplier| at 1 ms / 0.5 ms: seed
+# 1 0.960 / 0.993, 2, the demo's, 0.834 / 0.968, 3 0.873 / 0.901, 4 0.740 / 0.872, 5 0.949 /
+# 0.967); the demo's seed 2 takes 33 s of wall time on 2 cores, seed 4 the longest, 308 s (its 31
+# certification analyses run one after another).
 world:
   slope_deg: 5
   feet: true
@@ -40,6 +41,7 @@ evolution:
   certify_top: 8
   certify_hall: 8
   stop_certified: true
+  certify_half_step: true
 genes:
   r_foot: {min: 0.05, max: 0.1}
   l_l1: {min: 0.25, max: 0.5}

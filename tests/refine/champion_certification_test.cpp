@@ -54,6 +54,7 @@ TEST(ChampionCertification, AtHalfTheStepTooTheReferenceWalkerStaysAndTheQuickJo
   EXPECT_EQ(log[1].rfind("at half the step: walk, ", 0), 0u) << log[1];
 
   Config quick = LoadConfig(testing_support::SourcePath("configs/quick.yaml"));
+  quick.evolution.certify_half_step = false;  // quick.yaml asks for it since session 11
   const Genome walker = LoadGenome(testing_support::SourcePath("tests/refine/data/quick_seed4.json"), quick);
   log.clear();
   EXPECT_TRUE(CertifyChampion(walker, quick, &log)) << "certified at the search's step";
