@@ -34,7 +34,8 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
   const TargetGait target = config.fitness.target_gait;
   const WalkerAnalysis a = CertifyingAnalysis(genome, config);
   if (log) log->push_back(CertificationSummary(a, target));
-  if (!IsCertifiedChampion(a, target) || !config.evolution.certify_half_step) return IsCertifiedChampion(a, target);
+  const bool certified = IsCertifiedChampion(a, target);
+  if (!certified || !config.evolution.certify_half_step) return certified;
   Config finer = config;
   finer.world.time_step /= 2;
   const WalkerAnalysis half = CertifyingAnalysis(genome, finer);
