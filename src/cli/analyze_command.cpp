@@ -192,12 +192,9 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
   nlohmann::json j = ToJson(a);
   std::optional<WalkerAnalysis> half;
   if (o.half_step) {
-    // NOTE: the step is part of the model (the integrator's error, the contact and springs built
-    // from it, the life whose touchdown seeds Newton), so an orbit can be the grid's: a planar
-    // period-2 orbit certified at 1 ms is gone at 0.5 ms, while the reference walker's multiplier
-    // converges with the step (docs/analysis.md, docs/search.md).
-    Config finer = body.config;
-    finer.world.time_step /= 2;
+    // NOTE: a planar period-2 orbit certified at 1 ms is gone at 0.5 ms, while the reference
+    // walker's multiplier converges with the step (docs/analysis.md, docs/search.md).
+    const Config finer = AtHalfTheTimeStep(body.config);
     WalkerAnalysisOptions h = options;
     h.robustness = false;
     half = AnalyzeWalker(body.genome, finer, h);
@@ -209,7 +206,8 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
   } else {
     PrintText(body, a);
     if (half) {
-      std::printf("at half the time step (%.4g s): %s\n", body.config.world.time_step / 2, half->verdict.c_str());
+      std::printf("at half the time step (%.4g s): %s\n", j["half_step"]["time_step"].get<double>(),
+                  half->verdict.c_str());
       const char* both = !IsCertified(a)       ? "none at the config's step"
                          : IsCertified(*half) ? "certified at both steps"
                                               : "certified at the config's step only (an orbit of the step grid)";

@@ -36,9 +36,7 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
   if (log) log->push_back(CertificationSummary(a, target));
   const bool certified = IsCertifiedChampion(a, target);
   if (!certified || !config.evolution.certify_half_step) return certified;
-  Config finer = config;
-  finer.world.time_step /= 2;
-  const WalkerAnalysis half = CertifyingAnalysis(genome, finer);
+  const WalkerAnalysis half = CertifyingAnalysis(genome, AtHalfTheTimeStep(config));
   if (log) log->push_back("at half the step: " + CertificationSummary(half, target));
   return IsCertifiedChampion(half, target);
 }

@@ -396,6 +396,11 @@ nlohmann::json ToJson(const WalkerAnalysis& a) {
   return j;
 }
 
+Config AtHalfTheTimeStep(Config config) {
+  config.world.time_step /= 2;
+  return config;
+}
+
 Continuation SweepSlope(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,
                         const WalkerAnalysis& analysis, const std::vector<double>& slopes_rad, int transients,
                         int returns) {

@@ -109,6 +109,12 @@ WalkerAnalysis AnalyzeWalker(const Genome& genome, const Config& config, const W
 /// A certified gait: a converged periodic orbit whose multipliers lie inside the unit circle.
 bool IsCertified(const WalkerAnalysis& a);
 
+/// `config` at half its world.time_step: where `pdw analyze --half-step` and
+/// evolution.certify_half_step analyse a body again. The stride map carries the step (the
+/// integrator's error, the contact and springs built from it, the life whose touchdown seeds
+/// Newton), so an orbit certified at one step only can be the step grid's (docs/analysis.md).
+Config AtHalfTheTimeStep(Config config);
+
 /// `pdw analyze --json`: {gait, evaluation, touchdowns, coordinates, fixed_point, floquet,
 /// robustness, verdict}.
 nlohmann::json ToJson(const WalkerAnalysis& a);
