@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
+
+#include "analysis/parallel_indices.hpp"
 
 namespace pdw {
 
@@ -29,6 +32,7 @@ void Validate(const NewtonOptions& o, Eigen::Index dimension) {
   if (!(o.tolerance > 0)) Reject("tolerance", o.tolerance, "> 0");
   if (o.max_iterations < 1) Reject("max_iterations", o.max_iterations, ">= 1");
   if (o.max_halvings < 0) Reject("max_halvings", o.max_halvings, ">= 0");
+  if (o.threads < 1) Reject("threads", o.threads, ">= 1");
   if (!(o.relative_step > 0 && o.relative_step < 1)) Reject("relative_step", o.relative_step, "(0, 1)");
   if (!(o.rank_tolerance > 0 && o.rank_tolerance < 1)) Reject("rank_tolerance", o.rank_tolerance, "(0, 1)");
   if (o.scale.size() != 0 && o.scale.size() != dimension)
@@ -41,16 +45,24 @@ std::optional<Eigen::MatrixXd> FiniteDifferenceJacobian(const StrideMap& map, co
                                                         const Eigen::VectorXd& f0, int k,
                                                         const NewtonOptions& options, int* map_evaluations) {
   const Eigen::Index n = x.size();
-  Eigen::MatrixXd jac(n, n);
-  int evals = 0;
+  // The 2n returns are independent: computed first, on options.threads threads, each into its own
+  // slot, then assembled in order, so the matrix is the same bits for any number of threads.
+  std::vector<Eigen::VectorXd> probe(static_cast<std::size_t>(2 * n), x);
+  std::vector<std::optional<Eigen::VectorXd>> image(probe.size());
   for (Eigen::Index j = 0; j < n; ++j) {
     const double h = options.relative_step * std::max(std::abs(x[j]), ScaleOf(options.scale, j));
-    Eigen::VectorXd xp = x, xm = x;
-    xp[j] += h;
-    xm[j] -= h;
+    probe[static_cast<std::size_t>(2 * j)][j] += h;
+    probe[static_cast<std::size_t>(2 * j + 1)][j] -= h;
+  }
+  ForEachIndex(static_cast<int>(probe.size()), options.threads,
+               [&](int i) { image[static_cast<std::size_t>(i)] = Iterate(map, probe[static_cast<std::size_t>(i)], k); });
+  if (map_evaluations) *map_evaluations += static_cast<int>(2 * n) * k;
+  Eigen::MatrixXd jac(n, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Eigen::VectorXd &xp = probe[static_cast<std::size_t>(2 * j)], &xm = probe[static_cast<std::size_t>(2 * j + 1)];
+    const std::optional<Eigen::VectorXd>&fp = image[static_cast<std::size_t>(2 * j)],
+                                        &fm = image[static_cast<std::size_t>(2 * j + 1)];
     // NOTE: divide by the steps actually taken (xp[j] - x[j] is h rounded), not by h.
-    evals += 2 * k;
-    const std::optional<Eigen::VectorXd> fp = Iterate(map, xp, k), fm = Iterate(map, xm, k);
     if (fp && fm) {
       jac.col(j) = (*fp - *fm) / (xp[j] - xm[j]);
     } else if (fp) {  // the body falls on one side: a one-sided difference, O(h) instead of O(h^2)
@@ -58,11 +70,9 @@ std::optional<Eigen::MatrixXd> FiniteDifferenceJacobian(const StrideMap& map, co
     } else if (fm) {
       jac.col(j) = (f0 - *fm) / (x[j] - xm[j]);
     } else {
-      if (map_evaluations) *map_evaluations += evals;
       return std::nullopt;
     }
   }
-  if (map_evaluations) *map_evaluations += evals;
   return jac;
 }
 

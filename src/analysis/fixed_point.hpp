@@ -27,6 +27,9 @@ struct NewtonOptions {
   /// than infinite. In (0, 1).
   double rank_tolerance = 1e-8;
   SectionScale scale;          ///< units of the residual and of the steps (empty: all ones)
+  /// Threads for the 2n returns of each Jacobian, >= 1 (the map must then be safe to call from
+  /// several threads at once). The result does not depend on it.
+  int threads = 1;
 };
 
 /// Why a search stopped without converging ("" when it converged).

@@ -6,7 +6,8 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
-#include <thread>
+
+#include "analysis/parallel_indices.hpp"
 
 namespace pdw {
 
@@ -69,27 +70,10 @@ FractionEstimate EstimateFraction(const std::function<bool(RandomStream& rng, in
   // NOTE: chars, not vector<bool>: threads write neighbouring outcomes, and vector<bool> packs them
   // into shared words.
   std::vector<char> passed(static_cast<std::size_t>(samples), 0);
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
-  auto work = [&](int t) {
-    try {
-      for (int i = t; i < samples; i += threads) {
-        RandomStream rng(seed, stream, Purpose::kAnalysis, static_cast<std::uint64_t>(i));
-        passed[static_cast<std::size_t>(i)] = trial(rng, i) ? 1 : 0;
-      }
-    } catch (...) {
-      errors[static_cast<std::size_t>(t)] = std::current_exception();
-    }
-  };
-  if (threads == 1) {
-    work(0);
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(work, t);
-    for (std::thread& th : pool) th.join();
-  }
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
-
+  ForEachIndex(samples, threads, [&](int i) {
+    RandomStream rng(seed, stream, Purpose::kAnalysis, static_cast<std::uint64_t>(i));
+    passed[static_cast<std::size_t>(i)] = trial(rng, i) ? 1 : 0;
+  });
   return FractionOf(std::vector<bool>(passed.begin(), passed.end()));
 }
 

@@ -89,11 +89,12 @@ int RunEvolution(const EvolveArgs& args, EvaluationBackend& backend) {
                  o.resume ? ", resuming" : "");
   };
   if (config.evolution.certify_top > 0) {
-    // evolution.certify_top: the gait analysis of each candidate, on this thread (a few hundred
-    // strides each; docs/search.md, "The certified champion").
-    hooks.certify = [&config](const Individual& ind) {
+    // evolution.certify_top: the gait analysis of each candidate, here, while the workers wait: its
+    // Jacobians' strides on this process's threads (a few hundred strides each; docs/search.md,
+    // "The certified champion").
+    hooks.certify = [&config, threads = backend.LocalThreads()](const Individual& ind) {
       std::vector<std::string> log;
-      const bool certified = CertifyChampion(ind.genome, config, &log);
+      const bool certified = CertifyChampion(ind.genome, config, &log, threads);
       for (const std::string& line : log) {
         std::fprintf(stderr, "pdw evolve: certifying body %lld (fitness %.6g): %s\n", static_cast<long long>(ind.id),
                      ind.result.fitness, line.c_str());

@@ -58,6 +58,10 @@ class EvaluationBackend {
   /// How the evaluations made so far were spread, for the closing line ("" when there is nothing
   /// to say, as for threads).
   virtual std::string WorkReport() const { return ""; }
+
+  /// Threads this process may compute on itself, between batches (a champion's certification runs
+  /// here: EvolveHooks::certify). 1 unless the backend says more.
+  virtual int LocalThreads() const { return 1; }
 };
 
 /// Evaluations on `workers` threads of this process (>= 1), handed out one at a time as threads
@@ -69,6 +73,7 @@ class ThreadBackend final : public EvaluationBackend {
                    std::span<Evaluation> results, const std::atomic<bool>& stop) override;
   bool RunTrials(const TrialBatch& batch, std::span<std::string> out, const std::atomic<bool>& stop) override;
   std::string Describe() const override;
+  int LocalThreads() const override { return workers_; }
   int workers() const { return workers_; }
 
  private:

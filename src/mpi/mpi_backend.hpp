@@ -36,6 +36,8 @@ class MpiBackend final : public EvaluationBackend {
   /// figure is the median of rank 0's own CPU time per batch (take back, copy, hand out the next;
   /// not its idle polling), which bounds how many batches a second one master can hand out.
   std::string WorkReport() const override;
+  /// Rank 0's own threads (local_workers): the other ranks wait while rank 0 certifies.
+  int LocalThreads() const override { return local_.workers(); }
 
  private:
   void SendConfigs(std::span<const Config> configs);

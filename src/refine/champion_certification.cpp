@@ -6,9 +6,10 @@
 
 namespace pdw {
 
-WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config) {
+WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config, int threads) {
   WalkerAnalysisOptions options;
   options.robustness = false;
+  options.threads = threads;
   return AnalyzeWalker(genome, config, options);
 }
 
@@ -30,13 +31,13 @@ std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target) {
   return line;
 }
 
-bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std::string>* log) {
+bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std::string>* log, int threads) {
   const TargetGait target = config.fitness.target_gait;
-  const WalkerAnalysis a = CertifyingAnalysis(genome, config);
+  const WalkerAnalysis a = CertifyingAnalysis(genome, config, threads);
   if (log) log->push_back(CertificationSummary(a, target));
   const bool certified = IsCertifiedChampion(a, target);
   if (!certified || !config.evolution.certify_half_step) return certified;
-  const WalkerAnalysis half = CertifyingAnalysis(genome, AtHalfTheTimeStep(config));
+  const WalkerAnalysis half = CertifyingAnalysis(genome, AtHalfTheTimeStep(config), threads);
   if (log) log->push_back("at half the step: " + CertificationSummary(half, target));
   return IsCertifiedChampion(half, target);
 }

@@ -13,8 +13,9 @@
 namespace pdw {
 
 /// The analysis of `genome` in `config` that `pdw analyze --no-robustness` makes (the same options,
-/// no robustness): its life, the stride map's orbit and the orbit's multipliers. Deterministic.
-WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config);
+/// no robustness): its life, the stride map's orbit and the orbit's multipliers, Newton's Jacobians
+/// on `threads` threads. Deterministic: the same bits for any number of threads.
+WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config, int threads = 1);
 
 /// A certified gait in the terms: the analysis converged to a period-1 or period-2 orbit
 /// whose multipliers lie inside the unit circle (IsCertified), in a life with HasCertifiableSteps
@@ -29,6 +30,8 @@ std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target);
 /// of CertifyingAnalysis for fitness.target_gait, and with evolution.certify_half_step the same at
 /// half world.time_step (made only when the first certifies). `log` receives one
 /// CertificationSummary line per analysis made, the half step's prefixed "at half the step: ".
-bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std::string>* log = nullptr);
+/// The analyses run on `threads` threads; the verdict does not depend on them.
+bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std::string>* log = nullptr,
+                     int threads = 1);
 
 }  // namespace pdw

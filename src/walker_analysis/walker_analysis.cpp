@@ -94,6 +94,7 @@ FixedPoint SearchOrbit(const WalkerStrideMap& map, const Eigen::VectorXd& guess,
       n.tolerance = o.tolerance;
       n.relative_step = step;
       n.max_iterations = o.max_iterations;
+      n.threads = o.threads;
       FixedPoint fp = FindFixedPoint(f, guess, n);
       if (fp.converged) {
         *step_used = step;

@@ -41,7 +41,7 @@ struct WalkerAnalysisOptions {
 
   bool robustness = true;      ///< estimate the robustness numbers (the costly part)
   std::uint64_t seed = 1;      ///< of every random draw
-  int threads = 1;             ///< for the estimators (results do not depend on it)
+  int threads = 1;             ///< for Newton's Jacobians and the estimators (results do not depend on it)
   /// Where the robustness trials run (not owned; e.g. MPI ranks under mpirun). Null: on `threads`
   /// threads of this process. The results do not depend on it.
   EvaluationBackend* backend = nullptr;

@@ -8,6 +8,7 @@ add_executable(analysis_tests
   floquet_test.cpp
   continuation_test.cpp
   robustness_test.cpp
+  parallel_indices_test.cpp
   analysis_json_test.cpp
   bifurcation_csv_test.cpp
 )

@@ -4,7 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <set>
+#include <thread>
 
 #include "known_maps.hpp"
 
@@ -196,6 +201,64 @@ TEST(FixedPoint, RejectsOptionsOutOfRange) {
   o = {};
   o.scale = Eigen::VectorXd::Constant(1, -1);
   EXPECT_NE(message(o).find("scale entry"), std::string::npos);
+  o = {};
+  o.threads = 0;
+  EXPECT_NE(message(o).find("NewtonOptions.threads = 0"), std::string::npos) << message(o);
+}
+
+// The Hénon map (a = 1.4, b = 0.3), a 2-D map with a closed-form fixed point: x* solves
+// a x^2 + (1 - b) x - 1 = 0, y* = b x*; its Jacobian there is [[-2 a x*, 1], [b, 0]].
+StrideMap Henon(double a, double b) {
+  return [a, b](const Eigen::VectorXd& x) -> std::optional<Eigen::VectorXd> {
+    return Eigen::Vector2d(1 - a * x[0] * x[0] + x[1], b * x[0]);
+  };
+}
+
+// NewtonOptions::threads: the Jacobians' returns on several threads give the same bits as on one.
+// Would fail were the returns assembled out of order (a column from another coordinate's probe), a
+// probe shared between threads, or the evaluation count changed by the threads.
+TEST(FixedPoint, ThreadsChangeNoBitOfTheOrbit) {
+  const double a = 1.4, b = 0.3;
+  const double xs = (-(1 - b) + std::sqrt((1 - b) * (1 - b) + 4 * a)) / (2 * a);
+  NewtonOptions one;
+  const FixedPoint f1 = FindFixedPoint(Henon(a, b), Eigen::Vector2d(0.5, 0.2), one);
+  ASSERT_TRUE(f1.converged) << f1.failure;
+  EXPECT_NEAR(f1.state[0], xs, 1e-9);
+  EXPECT_NEAR(f1.state[1], b * xs, 1e-9);
+  EXPECT_NEAR(f1.jacobian(0, 0), -2 * a * xs, 1e-8);
+  EXPECT_NEAR(f1.jacobian(1, 0), b, 1e-8);
+  for (int threads : {2, 3, 8}) {
+    NewtonOptions many = one;
+    many.threads = threads;
+    const FixedPoint f = FindFixedPoint(Henon(a, b), Eigen::Vector2d(0.5, 0.2), many);
+    EXPECT_EQ(f.state, f1.state) << threads << " threads";
+    EXPECT_EQ(f.jacobian, f1.jacobian) << threads << " threads";
+    EXPECT_EQ(f.residual, f1.residual);
+    EXPECT_EQ(f.iterations, f1.iterations);
+    EXPECT_EQ(f.map_evaluations, f1.map_evaluations);
+  }
+}
+
+// The returns really go to the threads asked for: the map below blocks each call (up to 2 s) until
+// two different threads have called it. Would fail (after 8 s) were NewtonOptions::threads ignored.
+TEST(FixedPoint, AJacobiansReturnsRunOnTheThreadsAskedFor) {
+  std::mutex m;
+  std::condition_variable cv;
+  std::set<std::thread::id> callers;
+  const StrideMap map = [&](const Eigen::VectorXd& x) -> std::optional<Eigen::VectorXd> {
+    std::unique_lock lock(m);
+    callers.insert(std::this_thread::get_id());
+    cv.notify_all();
+    cv.wait_for(lock, std::chrono::seconds(2), [&] { return callers.size() >= 2; });
+    return Eigen::VectorXd(0.5 * x);
+  };
+  NewtonOptions o;
+  o.threads = 2;
+  const Eigen::Vector2d x(0.1, 0.2);
+  const std::optional<Eigen::MatrixXd> j = FiniteDifferenceJacobian(map, x, Eigen::VectorXd(0.5 * x), 1, o);
+  ASSERT_TRUE(j.has_value());
+  EXPECT_EQ(callers.size(), 2u);
+  EXPECT_LT((*j - 0.5 * Eigen::Matrix2d::Identity()).norm(), 1e-9);
 }
 
 }  // namespace

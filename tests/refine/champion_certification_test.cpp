@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "evo/evolution.hpp"
 #include "evo/evolve_fixtures.hpp"
 #include "sim/evaluate.hpp"
@@ -40,6 +42,18 @@ TEST(ChampionCertification, CertifiesTheReferenceWalker) {
   EXPECT_FALSE(a.robustness.has_value()) << "certification skips the robustness estimates";
   EXPECT_NE(CertificationSummary(a, TargetGait::kAny).find("walk, "), std::string::npos)
       << CertificationSummary(a, TargetGait::kAny);
+}
+
+// The certify hook analyses on the backend's threads (EvaluationBackend::LocalThreads): the
+// simulated stride map is called from two threads at once, and the analysis must not change by a
+// bit. Would fail were the stride map's state shared between calls (a reused ODE world, a cached
+// trajectory) or the Jacobian's returns assembled in the order the threads finished.
+TEST(ChampionCertification, TheAnalysisOnTwoThreadsIsTheSameBitsAsOnOne) {
+  const Config c = ReferenceConfig();
+  const WalkerAnalysis one = CertifyingAnalysis(ReferenceGenome(c), c, 1);
+  const WalkerAnalysis two = CertifyingAnalysis(ReferenceGenome(c), c, 2);
+  ASSERT_TRUE(IsCertified(one));
+  EXPECT_EQ(ToJson(two).dump(), ToJson(one).dump());
 }
 
 // evolution.certify_half_step: the reference walker's orbit is the body's (certified at 1 and 0.5
