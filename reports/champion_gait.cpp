@@ -150,9 +150,10 @@ void LifeRecorder::OnEnd(const Simulation& sim, const Evaluation&) {
   }
 }
 
-ChampionGait AnalyzeChampion(const ChampionBody& body) {
+ChampionGait AnalyzeChampion(const ChampionBody& body, int threads) {
   WalkerAnalysisOptions options;
   options.robustness = false;
+  options.threads = threads;
   const WalkerAnalysis a = AnalyzeWalker(body.genome, body.config, options);
   ChampionGait g;
   g.gait_class = std::string(ToString(a.evaluation.gait.gait));
@@ -164,6 +165,13 @@ ChampionGait AnalyzeChampion(const ChampionBody& body) {
   g.max_abs = a.floquet.max_abs;
   g.certified = IsCertified(a);
   g.verdict = a.verdict;
+  g.time_step = body.config.world.time_step;
+  if (g.certified) {
+    const WalkerAnalysis half = AnalyzeWalker(body.genome, AtHalfTheTimeStep(body.config), options);
+    g.half_step_analysed = true;
+    g.half_certified = IsCertified(half);
+    g.half_verdict = half.verdict;
+  }
 
   AnalysisFigureData& d = g.figures;
   d.title = body.title;

@@ -51,12 +51,21 @@ struct ChampionGait {
   double max_abs = 0;       ///< largest |Floquet multiplier| (when converged)
   bool certified = false;   ///< converged and every multiplier inside the unit circle
   std::string verdict;      ///< the walker analysis's one sentence
+  /// The same analysis at half world.time_step (AtHalfTheTimeStep), made only when `certified`: an
+  /// orbit certified at both steps is the body's, one certified at the run's step only is the step
+  /// grid's (docs/analysis.md, "at half the time step").
+  bool half_step_analysed = false;
+  double time_step = 0;     ///< the run's world.time_step (unit: s)
+  bool half_certified = false;
+  std::string half_verdict;
   AnalysisFigureData figures;
 };
 
-/// Simulates and analyses the champion (robustness off). Pure: the same body gives the same bits
-/// on any thread; thread-safe (each call owns its simulations). About 1.3 s for a 30 s walk.
-ChampionGait AnalyzeChampion(const ChampionBody& body);
+/// Simulates and analyses the champion (robustness off), and once more at half the time step when
+/// it is certified. Pure: the same body gives the same bits on any thread; thread-safe (each call
+/// owns its simulations). Newton's Jacobians on `threads` threads (the result does not depend on
+/// them). About 1.3 s for a 30 s walk on one thread, 4 s with the half step.
+ChampionGait AnalyzeChampion(const ChampionBody& body, int threads = 1);
 
 /// The life's samples for the figures: the inter-leg angle and rate, energy and spring compression
 /// at the launch state and every `every` (>= 1) physics steps after it, and each foot's contact

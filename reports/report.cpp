@@ -164,7 +164,15 @@ void GaitHtml(std::ostringstream& h, const ChampionGait& g, const std::string& f
   } else {
     row("limit cycle", g.has_section ? "not found" : "no touchdown to search from");
   }
-  row("certified", g.certified ? "yes" : "no");
+  // A certificate is the body's only when it holds at half the time step too (docs/analysis.md).
+  const std::string step = Num(g.time_step, "%g") + " s", half = Num(g.time_step / 2, "%g") + " s";
+  if (!g.certified) {
+    row("certified", "no");
+  } else if (g.half_certified) {
+    row("certified", "yes, at both time steps (" + step + " and " + half + ")");
+  } else {
+    row("certified", "at " + step + " only, an orbit of the step grid: at " + half + ", " + g.half_verdict);
+  }
   h << "<tr><td>verdict</td><td>" << Html(g.verdict) << "</td></tr>\n</table>\n";
   for (const Figure& f : figures) FigureHtml(h, folder, f);
   if (!champion.swept) {
@@ -290,13 +298,16 @@ ReportResult BuildReport(const std::vector<std::string>& run_dirs, const std::st
   for (auto& p : promised) gaits.push_back(p.get_future());
   std::vector<std::jthread> workers;
   {
-    const std::size_t n = std::min<std::size_t>(champions.size(), std::max(1u, std::thread::hardware_concurrency()));
+    const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t n = std::min<std::size_t>(champions.size(), cores);
+    // The cores a champion's analysis has for its Jacobians: all of them for one champion.
+    const int threads = static_cast<int>(std::max<std::size_t>(1, cores / std::max<std::size_t>(1, n)));
     auto next = std::make_shared<std::atomic<std::size_t>>(0);
     for (std::size_t w = 0; w < n; ++w) {
-      workers.emplace_back([&champions, &promised, next] {
+      workers.emplace_back([&champions, &promised, next, threads] {
         for (std::size_t i; (i = next->fetch_add(1)) < champions.size();) {
           try {
-            promised[i].set_value(AnalyzeChampion(champions[i]));
+            promised[i].set_value(AnalyzeChampion(champions[i], threads));
           } catch (...) {
             promised[i].set_exception(std::current_exception());
           }

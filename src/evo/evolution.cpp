@@ -93,7 +93,11 @@ EvolveOutcome Evolve(const Config& config, const EvolveOptions& options, Evaluat
     // certifying redoes the generation and the analysis to the same bits.
     bool certified_now = false;
     if (state.stop_reason.empty() && e.stop_certified && hooks.certify) {
-      if (const Individual* c = StopCandidate(state.population, config.fitness.target_gait)) {
+      const Individual* c = StopCandidate(state.population, config.fitness.target_gait);
+      // NOTE: a genome refused before (bred again, so not reused) is refused again without a
+      // second analysis: the same candidate and the same outcome, so a resumed run, which has
+      // forgotten the list, decides the same.
+      if (c && std::find(refused.begin(), refused.end(), c->genome) == refused.end()) {
         if (hooks.certify(*c)) {
           state.champion = *c;
           state.champion_generation = g;

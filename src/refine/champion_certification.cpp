@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "evo/evolution.hpp"
+#include "sim/evaluate.hpp"
 
 namespace pdw {
 
@@ -10,6 +11,9 @@ WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config, in
   WalkerAnalysisOptions options;
   options.robustness = false;
   options.threads = threads;
+  // NOTE: a certificate accepts periods 1 and 2 only (IsCertifiedChampion), so period 4 is not
+  // searched: on a body with no orbit it was most of the analysis's strides.
+  options.periods = {1, 2};
   return AnalyzeWalker(genome, config, options);
 }
 
@@ -37,7 +41,19 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
   if (log) log->push_back(CertificationSummary(a, target));
   const bool certified = IsCertifiedChampion(a, target);
   if (!certified || !config.evolution.certify_half_step) return certified;
-  const WalkerAnalysis half = CertifyingAnalysis(genome, AtHalfTheTimeStep(config), threads);
+  const Config half_step = AtHalfTheTimeStep(config);
+  // NOTE: the life first: one at half the step with too few class steps is refused whatever its
+  // orbit (IsCertifiedChampion), and Newton's search is most of an analysis (seed 4 of the quick
+  // job: 3 of its 12 half-step analyses, with 11 to 16 class steps).
+  const GaitSummary life = Evaluate(genome, half_step).gait;
+  if (!HasCertifiableSteps(life, target)) {
+    if (log) {
+      log->push_back("at half the step: " + std::string(ToString(life.gait)) + ", " + std::to_string(life.class_steps) +
+                     " class steps, too few to certify, not certified");
+    }
+    return false;
+  }
+  const WalkerAnalysis half = CertifyingAnalysis(genome, half_step, threads);
   if (log) log->push_back("at half the step: " + CertificationSummary(half, target));
   return IsCertifiedChampion(half, target);
 }

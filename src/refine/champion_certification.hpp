@@ -12,9 +12,10 @@
 
 namespace pdw {
 
-/// The analysis of `genome` in `config` that `pdw analyze --no-robustness` makes (the same options,
-/// no robustness): its life, the stride map's orbit and the orbit's multipliers, Newton's Jacobians
-/// on `threads` threads. Deterministic: the same bits for any number of threads.
+/// The analysis of `genome` in `config` that `pdw analyze --no-robustness` makes (its options, no
+/// robustness), for the orbits a certificate accepts: periods 1 and 2 only, not 4. Its life, the
+/// stride map's orbit and the orbit's multipliers, Newton's Jacobians on `threads` threads.
+/// Deterministic: the same bits for any number of threads.
 WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config, int threads = 1);
 
 /// A certified gait in the terms: the analysis converged to a period-1 or period-2 orbit
@@ -28,7 +29,8 @@ std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target);
 
 /// The certify hook's judgement of a body (evolution.certify_top, stop_certified): IsCertifiedChampion
 /// of CertifyingAnalysis for fitness.target_gait, and with evolution.certify_half_step the same at
-/// half world.time_step (made only when the first certifies). `log` receives one
+/// half world.time_step (made only when the first certifies, and only when the life at half the
+/// step has HasCertifiableSteps: without them it is refused at once). `log` receives one
 /// CertificationSummary line per analysis made, the half step's prefixed "at half the step: ".
 /// The analyses run on `threads` threads; the verdict does not depend on them.
 bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std::string>* log = nullptr,

@@ -156,12 +156,14 @@ TEST(StopCertified, ARunThatCertifiesNoneEndsAsBeforeWithTheFinalCertification) 
   const std::vector<Ask> off = asked;
   ASSERT_FALSE(off.empty());
   ASSERT_FALSE(in_loop.empty());
-  // On: at most one analysis a generation, each of a body born in it (not a survivor)...
+  // On: at most one analysis a generation, each of a body born in it (not a survivor), and never
+  // twice of one genome (one refused is refused again without an analysis)...
   for (std::size_t i = 0; i < in_loop.size(); ++i) {
     EXPECT_EQ(in_loop[i].id / 8, in_loop[i].generation);
     if (i > 0) {
       EXPECT_LT(in_loop[i - 1].generation, in_loop[i].generation);
     }
+    for (std::size_t j = 0; j < i; ++j) EXPECT_FALSE(in_loop[j].genome == in_loop[i].genome) << in_loop[i].id;
   }
   // ...then the final certification's candidates, less those already refused (not analysed twice).
   std::vector<std::int64_t> expected, got;

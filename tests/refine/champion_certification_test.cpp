@@ -69,7 +69,7 @@ TEST(ChampionCertification, AtHalfTheStepTooTheReferenceWalkerStaysAndTheQuickJo
 
   Config quick = LoadConfig(testing_support::SourcePath("configs/quick.yaml"));
   quick.evolution.certify_half_step = false;  // quick.yaml asks for it since session 11
-  const Genome walker = LoadGenome(testing_support::SourcePath("tests/refine/data/quick_seed4.json"), quick);
+  const Genome walker = LoadGenome(testing_support::SourcePath("tests/refine/data/quick_seed4_body13797.json"), quick);
   log.clear();
   EXPECT_TRUE(CertifyChampion(walker, quick, &log)) << "certified at the search's step";
   EXPECT_EQ(log.size(), 1u) << "no second analysis without the option";
@@ -79,6 +79,17 @@ TEST(ChampionCertification, AtHalfTheStepTooTheReferenceWalkerStaysAndTheQuickJo
   ASSERT_EQ(log.size(), 2u);
   EXPECT_NE(log[0].find(", certified"), std::string::npos) << log[0];
   EXPECT_NE(log[1].find("not certified"), std::string::npos) << log[1];
+
+  // Body 17403 of the same run: certified at 1 ms, but its life at 0.5 ms has 11 class steps, too
+  // few for any certificate, so no orbit is searched there. Would fail were the half step's life
+  // not judged before Newton (the line would say "no orbit found" or name a period).
+  const Genome short_at_half =
+      LoadGenome(testing_support::SourcePath("tests/refine/data/quick_seed4_body17403.json"), quick);
+  log.clear();
+  EXPECT_FALSE(CertifyChampion(short_at_half, quick, &log));
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_NE(log[0].find("max |multiplier| 0.896, certified"), std::string::npos) << log[0];
+  EXPECT_EQ(log[1], "at half the step: walk, 11 class steps, too few to certify, not certified");
 }
 
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {

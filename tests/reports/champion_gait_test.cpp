@@ -32,11 +32,32 @@ TEST(ChampionGait, ReferenceWalkerIsTheCertifiedPeriodOneWalkThatAnalyzeFinds) {
   // docs/gaits.md and docs/analysis.md: max |multiplier| 0.8227 (pdw analyze, same options).
   EXPECT_NEAR(g.max_abs, 0.8227, 5e-4);
   EXPECT_TRUE(g.certified);
+  // docs/analysis.md: certified at half the step too (0.7474 at 0.5 ms).
+  EXPECT_TRUE(g.half_step_analysed);
+  EXPECT_TRUE(g.half_certified);
+  EXPECT_NE(g.half_verdict.find("0.7474"), std::string::npos) << g.half_verdict;
   const AnalysisFigureData& d = g.figures;
   ASSERT_FALSE(d.multipliers.empty());
   EXPECT_NEAR(std::abs(d.multipliers[0]), g.max_abs, 1e-12);
   EXPECT_NEAR(d.fixed_value, d.returns.back(), 1e-3) << "the life settles on the orbit";
   EXPECT_FALSE(d.bifurcation.Any());
+}
+
+// The planar runner search's period-2 body (tests/walker_analysis/data/planar_period2.*): certified
+// at the run's 1 ms, no orbit at 0.5 ms (docs/search.md). The page must not call it certified
+// outright. Would fail were the half-step analysis skipped, made at the run's own step, or its
+// verdict left off the page.
+TEST(ChampionGait, AnOrbitOfTheStepGridIsCertifiedAtTheRunsStepOnlyOnThePage) {
+  const Config c = LoadConfig(kSrc + "/tests/walker_analysis/data/planar_period2.yaml");
+  const Genome genome = LoadGenome(kSrc + "/tests/walker_analysis/data/planar_period2.json", c);
+  const fs::path run = FreshDir("grid_report") / "planar_run";
+  WriteSyntheticRun(run.string(), {8, 3, 5, 25.0, true}, SyntheticChampion{c, genome});
+  ReportOptions options;
+  options.render = false;
+  BuildReport({run.string()}, (run.parent_path() / "report").string(), options);
+  const std::string html = ReadText(run.parent_path() / "report" / "index.html");
+  EXPECT_NE(html.find("at 0.001 s only, an orbit of the step grid: at 0.0005 s, run: "), std::string::npos)
+      << html.substr(html.find("certified"), 300);
 }
 
 TEST(ChampionGait, EnergyAndSpringSamplesAreTheLifesOwn) {
@@ -104,7 +125,7 @@ TEST(ChampionGait, ReportShowsClassCertificateAndEveryFigureThenTheSweepItFinds)
   EXPECT_NEAR(energy.At(0, "total"), energy.At(0, "kinetic") + energy.At(0, "potential") + energy.At(0, "elastic"), 1e-8);
   std::string html = ReadText(out / "index.html");
   for (const char* s : {"The champion's gait", "<td class=\"num\">walk</td>", "period 1", "0.8227",
-                        "<td class=\"num\">yes</td>", "walker_run/gait/energy.png", "walker_run/gait/leg_springs.svg",
+                        "<td class=\"num\">yes, at both time steps (0.001 s and 0.0005 s)</td>", "walker_run/gait/energy.png", "walker_run/gait/leg_springs.svg",
                         "walker_run/gait/phase_portrait.csv", "No bifurcation diagram"}) {
     EXPECT_NE(html.find(s), std::string::npos) << s;
   }
