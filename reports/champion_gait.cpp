@@ -167,9 +167,9 @@ ChampionGait AnalyzeChampion(const ChampionBody& body, int threads) {
   g.verdict = a.verdict;
   g.time_step = body.config.world.time_step;
   if (g.certified) {
-    const WalkerAnalysis half = AnalyzeWalker(body.genome, AtHalfTheTimeStep(body.config), options);
+    const WalkerAnalysis half = AnalyzeAtHalfTheStep(body.genome, body.config, a, options);
     g.half_step_analysed = true;
-    g.half_certified = IsCertified(half);
+    g.half_certified = CertifiedAtBothSteps(a, half);
     g.half_verdict = half.verdict;
   }
 

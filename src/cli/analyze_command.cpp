@@ -194,12 +194,9 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
   if (o.half_step) {
     // NOTE: a planar period-2 orbit certified at 1 ms is gone at 0.5 ms, while the reference
     // walker's multiplier converges with the step (docs/analysis.md, docs/search.md).
-    const Config finer = AtHalfTheTimeStep(body.config);
-    WalkerAnalysisOptions h = options;
-    h.robustness = false;
-    half = AnalyzeWalker(body.genome, finer, h);
+    half = AnalyzeAtHalfTheStep(body.genome, body.config, a, options);
     j["half_step"] = ToJson(*half);
-    j["half_step"]["time_step"] = finer.world.time_step;
+    j["half_step"]["time_step"] = AtHalfTheTimeStep(body.config).world.time_step;
   }
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -209,7 +206,7 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
       std::printf("at half the time step (%.4g s): %s\n", j["half_step"]["time_step"].get<double>(),
                   half->verdict.c_str());
       const char* both = !IsCertified(a)       ? "none at the config's step"
-                         : IsCertified(*half) ? "certified at both steps"
+                         : CertifiedAtBothSteps(a, *half) ? "certified at both steps"
                                               : "certified at the config's step only (an orbit of the step grid)";
       std::printf("orbit: %s\n", both);
     }

@@ -7,14 +7,22 @@
 
 namespace pdw {
 
-WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config, int threads) {
+namespace {
+
+WalkerAnalysisOptions CertifyingOptions(int threads) {
   WalkerAnalysisOptions options;
   options.robustness = false;
   options.threads = threads;
   // NOTE: a certificate accepts periods 1 and 2 only (IsCertifiedChampion), so period 4 is not
   // searched: on a body with no orbit it was most of the analysis's strides.
   options.periods = {1, 2};
-  return AnalyzeWalker(genome, config, options);
+  return options;
+}
+
+}  // namespace
+
+WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config, int threads) {
+  return AnalyzeWalker(genome, config, CertifyingOptions(threads));
 }
 
 bool IsCertifiedChampion(const WalkerAnalysis& a, TargetGait target) {
@@ -44,7 +52,7 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
   const Config half_step = AtHalfTheTimeStep(config);
   // NOTE: the life first: one at half the step with too few class steps is refused whatever its
   // orbit (IsCertifiedChampion), and Newton's search is most of an analysis (seed 4 of the quick
-  // job: 3 of its 12 half-step analyses, with 11 to 16 class steps).
+  // job: 2 of its 12 half-step analyses, with 11 and 16 class steps).
   const GaitSummary life = Evaluate(genome, half_step).gait;
   if (!HasCertifiableSteps(life, target)) {
     if (log) {
@@ -53,9 +61,19 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
     }
     return false;
   }
-  const WalkerAnalysis half = CertifyingAnalysis(genome, half_step, threads);
-  if (log) log->push_back("at half the step: " + CertificationSummary(half, target));
-  return IsCertifiedChampion(half, target);
+  const WalkerAnalysis half = AnalyzeAtHalfTheStep(genome, config, a, CertifyingOptions(threads));
+  const bool both = IsCertifiedChampion(half, target) && CertifiedAtBothSteps(a, half);
+  if (log) {
+    std::string line = "at half the step: " + CertificationSummary(half, target);
+    // NOTE: only a divisor of the orbit's period is searched there; a period-1 orbit standing in
+    // for a period-2 one is another orbit.
+    if (IsCertifiedChampion(half, target) && !both) {
+      line += " at its period, but the orbit at the search's step has period " + std::to_string(a.fixed_point.period) +
+              ": not certified";
+    }
+    log->push_back(line);
+  }
+  return both;
 }
 
 }  // namespace pdw

@@ -402,6 +402,17 @@ Config AtHalfTheTimeStep(Config config) {
   return config;
 }
 
+WalkerAnalysis AnalyzeAtHalfTheStep(const Genome& genome, const Config& config, const WalkerAnalysis& at_step,
+                                    WalkerAnalysisOptions options) {
+  options.robustness = false;
+  if (at_step.fixed_point.converged) options.periods = {at_step.fixed_point.period};
+  return AnalyzeWalker(genome, AtHalfTheTimeStep(config), options);
+}
+
+bool CertifiedAtBothSteps(const WalkerAnalysis& at_step, const WalkerAnalysis& half) {
+  return IsCertified(at_step) && IsCertified(half) && half.fixed_point.period == at_step.fixed_point.period;
+}
+
 Continuation SweepSlope(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,
                         const WalkerAnalysis& analysis, const std::vector<double>& slopes_rad, int transients,
                         int returns) {

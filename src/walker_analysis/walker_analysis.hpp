@@ -115,6 +115,18 @@ bool IsCertified(const WalkerAnalysis& a);
 /// Newton), so an orbit certified at one step only can be the step grid's (docs/analysis.md).
 Config AtHalfTheTimeStep(Config config);
 
+/// The analysis of the same body at half world.time_step (AtHalfTheTimeStep), robustness off, for
+/// the orbit `at_step` (its analysis at config's step) found: Newton searches that orbit's period
+/// only (all of `options.periods` when at_step found none). `pdw analyze --half-step`, the report
+/// and evolution.certify_half_step all ask this.
+WalkerAnalysis AnalyzeAtHalfTheStep(const Genome& genome, const Config& config, const WalkerAnalysis& at_step,
+                                    WalkerAnalysisOptions options);
+
+/// The orbit is the body's, not the step grid's: certified in `at_step` and, at the same period, in
+/// `half` (AnalyzeAtHalfTheStep). A period-2 orbit at half the step does not stand in for a
+/// period-1 one.
+bool CertifiedAtBothSteps(const WalkerAnalysis& at_step, const WalkerAnalysis& half);
+
 /// `pdw analyze --json`: {gait, evaluation, touchdowns, coordinates, fixed_point, floquet,
 /// robustness, verdict}.
 nlohmann::json ToJson(const WalkerAnalysis& a);

@@ -154,6 +154,48 @@ TEST(WalkerAnalysis, TheSlopeSweepContinuesAPeriodTwoOrbitAtItsPeriod) {
   EXPECT_EQ(p.attractor_period, 2);  // and the attractor from it repeats every second stride
 }
 
+// "Certified at both steps" is one orbit's: at the same period at half the time step. Made-up
+// analyses: would fail were the period not compared, or either certificate not asked.
+TEST(WalkerAnalysis, CertifiedAtBothStepsIsOneOrbitAtOnePeriod) {
+  auto orbit = [](bool converged, int period, bool stable) {
+    WalkerAnalysis a;
+    a.fixed_point.converged = converged;
+    a.fixed_point.period = period;
+    a.floquet.stable = stable;
+    return a;
+  };
+  EXPECT_TRUE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, true)));
+  EXPECT_TRUE(CertifiedAtBothSteps(orbit(true, 2, true), orbit(true, 2, true)));
+  EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 2, true), orbit(true, 1, true))) << "another orbit";
+  EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, false)));
+  EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(false, 1, true)));
+  EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, false), orbit(true, 1, true)));
+}
+
+// At half the step Newton searches the period of the orbit found at the config's step, and only
+// that: the reference walker's period-1 orbit asked for as a period-2 one is found on the 2-fold
+// map (twice the strides per Jacobian), and reported at its least period, 1. Would fail were the
+// half-step analysis to search its own list of periods whatever the orbit (the same strides twice).
+TEST(WalkerAnalysis, AtHalfTheStepNewtonSearchesTheOrbitsOwnPeriod) {
+  WalkerAnalysisOptions o;
+  o.robustness = false;
+  const Config c = ReferenceConfig();
+  const Genome g = testing_support::ReferenceGenome(c);
+  const WalkerAnalysis a = AnalyzeWalker(g, c, o);
+  ASSERT_TRUE(IsCertified(a));
+  ASSERT_EQ(a.fixed_point.period, 1);
+  const WalkerAnalysis half = AnalyzeAtHalfTheStep(g, c, a, o);
+  EXPECT_TRUE(CertifiedAtBothSteps(a, half));
+  EXPECT_NEAR(half.floquet.max_abs, 0.7474, 5e-4);  // docs/analysis.md, at 0.5 ms
+  WalkerAnalysis as_period_two = a;
+  as_period_two.fixed_point.period = 2;
+  const WalkerAnalysis twofold = AnalyzeAtHalfTheStep(g, c, as_period_two, o);
+  ASSERT_TRUE(twofold.fixed_point.converged);
+  EXPECT_EQ(twofold.fixed_point.period, 1);
+  EXPECT_GT(twofold.fixed_point.map_evaluations, half.fixed_point.map_evaluations);
+  EXPECT_FALSE(CertifiedAtBothSteps(as_period_two, twofold));
+}
+
 TEST(WalkerAnalysis, RobustnessIsTheSameForAnyNumberOfThreads) {
   WalkerAnalysisOptions o;
   o.basin_samples = o.build_samples = o.slope_samples = 4;
