@@ -321,7 +321,12 @@ WalkerAnalysis AnalyzeWalker(const Genome& genome, const Config& config, const W
     a.touchdowns = static_cast<int>(map->crossings().size());
     for (const SectionCrossing& c : map->crossings()) a.crossings.push_back(c.state);
     const std::vector<int> periods = PeriodOrder(options.periods, a.evaluation.limit_cycle);
-    a.fixed_point = SearchOrbit(*map, map->base_state(), periods, options, &a.relative_step);
+    if (options.guess && options.guess->size() != map->base_state().size()) {
+      throw std::invalid_argument("WalkerAnalysisOptions.guess has " + std::to_string(options.guess->size()) +
+                                  " coordinates; valid: the section's " + std::to_string(map->base_state().size()));
+    }
+    const Eigen::VectorXd& start = options.guess ? *options.guess : map->base_state();
+    a.fixed_point = SearchOrbit(*map, start, periods, options, &a.relative_step);
     if (a.fixed_point.converged) a.floquet = FloquetMultipliers(a.fixed_point.jacobian);
     // An unstable orbit found from a life cut short may be the wrong one: a 4-6 s life of the
     // reference walker ends in its transient, and Newton from there finds an unstable orbit
@@ -405,8 +410,22 @@ Config AtHalfTheTimeStep(Config config) {
 WalkerAnalysis AnalyzeAtHalfTheStep(const Genome& genome, const Config& config, const WalkerAnalysis& at_step,
                                     WalkerAnalysisOptions options) {
   options.robustness = false;
-  if (at_step.fixed_point.converged) options.periods = {at_step.fixed_point.period};
-  return AnalyzeWalker(genome, AtHalfTheTimeStep(config), options);
+  const Config half_step = AtHalfTheTimeStep(config);
+  if (!at_step.fixed_point.converged) return AnalyzeWalker(genome, half_step, options);
+  options.periods = {at_step.fixed_point.period};
+  options.guess = at_step.fixed_point.state;
+  options.settle_strides = 0;
+  WalkerAnalysis continued = AnalyzeWalker(genome, half_step, options);
+  // NOTE: from a guess a step's error away, Newton may converge only with a larger difference
+  // step (the reference walker: 1e-3), whose Jacobian misreads the multipliers (0.674 against
+  // 0.7474). Started again on the orbit it found, it converges at once with the smallest step,
+  // and the multipliers are that step's.
+  if (continued.fixed_point.converged && continued.relative_step != options.relative_step) {
+    options.guess = continued.fixed_point.state;
+    WalkerAnalysis polished = AnalyzeWalker(genome, half_step, options);
+    if (polished.fixed_point.converged && polished.relative_step == options.relative_step) return polished;
+  }
+  return continued;
 }
 
 bool CertifiedAtBothSteps(const WalkerAnalysis& at_step, const WalkerAnalysis& half) {

@@ -38,6 +38,9 @@ struct WalkerAnalysisOptions {
   /// When the orbit found from the base touchdown is unstable: strides the map walks on from there
   /// before Newton is tried again (a life cut short ends in its transient); 0: no second try.
   int settle_strides = 30;
+  /// Newton's start instead of the base touchdown's section state (of the section's size): an orbit
+  /// continued from elsewhere, as AnalyzeAtHalfTheStep continues the one found at the config's step.
+  std::optional<Eigen::VectorXd> guess;
 
   bool robustness = true;      ///< estimate the robustness numbers (the costly part)
   std::uint64_t seed = 1;      ///< of every random draw
@@ -115,10 +118,12 @@ bool IsCertified(const WalkerAnalysis& a);
 /// Newton), so an orbit certified at one step only can be the step grid's (docs/analysis.md).
 Config AtHalfTheTimeStep(Config config);
 
-/// The analysis of the same body at half world.time_step (AtHalfTheTimeStep), robustness off, for
-/// the orbit `at_step` (its analysis at config's step) found: Newton searches that orbit's period
-/// only (all of `options.periods` when at_step found none). `pdw analyze --half-step`, the report
-/// and evolution.certify_half_step all ask this.
+/// The analysis of the same body at half world.time_step (AtHalfTheTimeStep), robustness off, of
+/// the orbit `at_step` (its analysis at config's step) found, continued in the step: Newton starts
+/// from that orbit's fixed point, at its period only, with no second try from the life (a body can
+/// have several orbits, and another one found from the life is not this one's continuation). When
+/// at_step found no orbit, the analysis is `options`' own. `pdw analyze --half-step`, the report and
+/// evolution.certify_half_step all ask this.
 WalkerAnalysis AnalyzeAtHalfTheStep(const Genome& genome, const Config& config, const WalkerAnalysis& at_step,
                                     WalkerAnalysisOptions options);
 

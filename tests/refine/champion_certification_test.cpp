@@ -90,6 +90,18 @@ TEST(ChampionCertification, AtHalfTheStepTooTheReferenceWalkerStaysAndTheQuickJo
   ASSERT_EQ(log.size(), 2u);
   EXPECT_NE(log[0].find("max |multiplier| 0.896, certified"), std::string::npos) << log[0];
   EXPECT_EQ(log[1], "at half the step: walk, 11 class steps, too few to certify, not certified");
+
+  // Seed 1's body 3313: at 0.5 ms there are two period-1 orbits near its gait. Newton from the
+  // half-step life finds a stable one (0.9076); continued from the 1 ms orbit it finds an unstable
+  // one (3.298), and that is the 1 ms orbit's continuation. Would fail were the half-step orbit
+  // searched from the life instead of continued.
+  const Genome two_orbits =
+      LoadGenome(testing_support::SourcePath("tests/refine/data/quick_seed1_body3313.json"), quick);
+  log.clear();
+  EXPECT_FALSE(CertifyChampion(two_orbits, quick, &log));
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_NE(log[0].find("period 1, max |multiplier| 0.857, certified"), std::string::npos) << log[0];
+  EXPECT_NE(log[1].find("period 1, max |multiplier| 3.298, not certified"), std::string::npos) << log[1];
 }
 
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {

@@ -172,11 +172,13 @@ TEST(WalkerAnalysis, CertifiedAtBothStepsIsOneOrbitAtOnePeriod) {
   EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, false), orbit(true, 1, true)));
 }
 
-// At half the step Newton searches the period of the orbit found at the config's step, and only
-// that: the reference walker's period-1 orbit asked for as a period-2 one is found on the 2-fold
-// map (twice the strides per Jacobian), and reported at its least period, 1. Would fail were the
-// half-step analysis to search its own list of periods whatever the orbit (the same strides twice).
-TEST(WalkerAnalysis, AtHalfTheStepNewtonSearchesTheOrbitsOwnPeriod) {
+// At half the step the analysis continues the orbit found at the config's step: Newton starts from
+// its fixed point, at its period. From there it converges on the reference walker only with the
+// 1e-3 difference step, whose Jacobian reads max |multiplier| 0.674; started again on the orbit
+// found, the 1e-6 step gives 0.7474, the multiplier found from the half-step life itself
+// (docs/analysis.md). Would fail without that second start, or with a guess of the wrong size
+// taken without a word.
+TEST(WalkerAnalysis, AtHalfTheStepTheOrbitIsContinuedFromTheConfigsStep) {
   WalkerAnalysisOptions o;
   o.robustness = false;
   const Config c = ReferenceConfig();
@@ -186,14 +188,12 @@ TEST(WalkerAnalysis, AtHalfTheStepNewtonSearchesTheOrbitsOwnPeriod) {
   ASSERT_EQ(a.fixed_point.period, 1);
   const WalkerAnalysis half = AnalyzeAtHalfTheStep(g, c, a, o);
   EXPECT_TRUE(CertifiedAtBothSteps(a, half));
-  EXPECT_NEAR(half.floquet.max_abs, 0.7474, 5e-4);  // docs/analysis.md, at 0.5 ms
-  WalkerAnalysis as_period_two = a;
-  as_period_two.fixed_point.period = 2;
-  const WalkerAnalysis twofold = AnalyzeAtHalfTheStep(g, c, as_period_two, o);
-  ASSERT_TRUE(twofold.fixed_point.converged);
-  EXPECT_EQ(twofold.fixed_point.period, 1);
-  EXPECT_GT(twofold.fixed_point.map_evaluations, half.fixed_point.map_evaluations);
-  EXPECT_FALSE(CertifiedAtBothSteps(as_period_two, twofold));
+  EXPECT_NEAR(half.floquet.max_abs, 0.7474, 5e-4);
+  EXPECT_EQ(half.relative_step, o.relative_step);
+  EXPECT_EQ(half.settled_strides, 0);
+  WalkerAnalysisOptions wrong = o;
+  wrong.guess = Eigen::VectorXd::Zero(3);
+  EXPECT_THROW(AnalyzeWalker(g, c, wrong), std::invalid_argument);
 }
 
 TEST(WalkerAnalysis, RobustnessIsTheSameForAnyNumberOfThreads) {
