@@ -56,7 +56,8 @@ struct ChampionGait {
   /// grid's (docs/analysis.md, "at half the time step").
   bool half_step_analysed = false;
   double time_step = 0;     ///< the run's world.time_step (unit: s)
-  bool half_certified = false;
+  bool half_certified = false;       ///< CertifiedAtBothSteps: the orbit, and the life keeping to it
+  bool half_orbit_certified = false; ///< the orbit alone: certified at half the step, at the same period
   std::string half_verdict;
   AnalysisFigureData figures;
 };

@@ -205,9 +205,12 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
     if (half) {
       std::printf("at half the time step (%.4g s): %s\n", j["half_step"]["time_step"].get<double>(),
                   half->verdict.c_str());
-      const char* both = !IsCertified(a)       ? "none at the config's step"
+      const bool orbit_at_both = IsCertified(*half) && half->fixed_point.period == a.fixed_point.period;
+      const char* both = !IsCertified(a)                  ? "none at the config's step"
                          : CertifiedAtBothSteps(a, *half) ? "certified at both steps"
-                                              : "certified at the config's step only (an orbit of the step grid)";
+                         : orbit_at_both ? "certified at the config's step only (at half the step the life keeps to no cycle "
+                                           "of period 1 or 2)"
+                                         : "certified at the config's step only (an orbit of the step grid)";
       std::printf("orbit: %s\n", both);
     }
   }

@@ -45,22 +45,31 @@ std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target) {
 
 bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std::string>* log, int threads) {
   const TargetGait target = config.fitness.target_gait;
+  // NOTE: with certify_half_step the life at half the step is judged first, before any Newton
+  // search: it must have the class steps and keep to a cycle (CertifiedAtBothSteps asks both), and
+  // a life is a fraction of a second against an analysis's seconds. On the quick job's seed 4 it
+  // refused 12 of 18 candidates, among them 5 whose orbit at 1 ms was not certified either.
+  if (config.evolution.certify_half_step) {
+    const Evaluation life = Evaluate(genome, AtHalfTheTimeStep(config));
+    const std::string head = "at half the step: " + std::string(ToString(life.gait.gait)) + ", " +
+                             std::to_string(life.gait.class_steps) + " class steps, ";
+    if (!HasCertifiableSteps(life.gait, target)) {
+      if (log) log->push_back(head + "too few to certify, not certified");
+      return false;
+    }
+    const LimitCycle& lc = life.limit_cycle;
+    if (!RepeatsAtPeriodOneOrTwo(lc)) {
+      char line[160];
+      std::snprintf(line, sizeof line, "its life keeps to no cycle of period 1 or 2 within %g (period %d: %.3g), not certified",
+                    config.simulation.limit_cycle_tolerance, lc.period, PeriodError(lc));
+      if (log) log->push_back(head + line);
+      return false;
+    }
+  }
   const WalkerAnalysis a = CertifyingAnalysis(genome, config, threads);
   if (log) log->push_back(CertificationSummary(a, target));
   const bool certified = IsCertifiedChampion(a, target);
   if (!certified || !config.evolution.certify_half_step) return certified;
-  const Config half_step = AtHalfTheTimeStep(config);
-  // NOTE: the life first: one at half the step with too few class steps is refused whatever its
-  // orbit (IsCertifiedChampion), and Newton's search is most of an analysis (seed 4 of the quick
-  // job: 2 of its 12 half-step analyses, with 11 and 16 class steps).
-  const GaitSummary life = Evaluate(genome, half_step).gait;
-  if (!HasCertifiableSteps(life, target)) {
-    if (log) {
-      log->push_back("at half the step: " + std::string(ToString(life.gait)) + ", " + std::to_string(life.class_steps) +
-                     " class steps, too few to certify, not certified");
-    }
-    return false;
-  }
   const WalkerAnalysis half = AnalyzeAtHalfTheStep(genome, config, a, CertifyingOptions(threads));
   const bool both = IsCertifiedChampion(half, target) && CertifiedAtBothSteps(a, half);
   if (log) {

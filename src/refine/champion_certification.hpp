@@ -29,11 +29,12 @@ std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target);
 
 /// The certify hook's judgement of a body (evolution.certify_top, stop_certified): IsCertifiedChampion
 /// of CertifyingAnalysis for fitness.target_gait, and with evolution.certify_half_step the same at
-/// half world.time_step for the same orbit (AnalyzeAtHalfTheStep, CertifiedAtBothSteps; made only
-/// when the first certifies, and only when the life at half the step has HasCertifiableSteps:
-/// without them it is refused at once). `log` receives one
-/// CertificationSummary line per analysis made, the half step's prefixed "at half the step: ".
-/// The analyses run on `threads` threads; the verdict does not depend on them.
+/// half world.time_step for the same orbit (AnalyzeAtHalfTheStep, CertifiedAtBothSteps). With that
+/// option the life at half the step is judged first: one without HasCertifiableSteps, or keeping to
+/// no cycle (RepeatsAtPeriodOneOrTwo), is refused with no orbit searched at either step. `log`
+/// receives one line per judgement made (CertificationSummary for an analysis), those at half the
+/// step prefixed "at half the step: ". The analyses run on `threads` threads; the verdict does not
+/// depend on them.
 bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std::string>* log = nullptr,
                      int threads = 1);
 

@@ -44,6 +44,11 @@ SectionState SectionOf(const StepSnapshot& s, double l, double gravity);
 /// The return error of the cycle's own period; -1 when there is no period (too few crossings).
 double PeriodError(const LimitCycle& c);
 
+/// The life keeps to a cycle a certificate accepts: it repeats at period 1 or 2 within the
+/// tolerance it was judged with (LimitCycle::periodic). The stop_certified candidates' screen, and
+/// the life's part of a certificate at half the time step (walker_analysis/walker_analysis.hpp).
+inline bool RepeatsAtPeriodOneOrTwo(const LimitCycle& c) { return c.periodic && (c.period == 1 || c.period == 2); }
+
 /// Judges the crossings. `tolerance` is the largest mean return distance (dimensionless) that counts
 /// as being on the cycle. The first half of the crossings is the transient and is left out.
 LimitCycle AnalyzeLimitCycle(const std::vector<SectionState>& crossings, double tolerance);

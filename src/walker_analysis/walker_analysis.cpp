@@ -429,7 +429,8 @@ WalkerAnalysis AnalyzeAtHalfTheStep(const Genome& genome, const Config& config, 
 }
 
 bool CertifiedAtBothSteps(const WalkerAnalysis& at_step, const WalkerAnalysis& half) {
-  return IsCertified(at_step) && IsCertified(half) && half.fixed_point.period == at_step.fixed_point.period;
+  return IsCertified(at_step) && IsCertified(half) && half.fixed_point.period == at_step.fixed_point.period &&
+         RepeatsAtPeriodOneOrTwo(half.evaluation.limit_cycle);
 }
 
 Continuation SweepSlope(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,

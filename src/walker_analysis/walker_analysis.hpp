@@ -128,8 +128,9 @@ WalkerAnalysis AnalyzeAtHalfTheStep(const Genome& genome, const Config& config, 
                                     WalkerAnalysisOptions options);
 
 /// The orbit is the body's, not the step grid's: certified in `at_step` and, at the same period, in
-/// `half` (AnalyzeAtHalfTheStep). A period-2 orbit at half the step does not stand in for a
-/// period-1 one.
+/// `half` (AnalyzeAtHalfTheStep), and the body's own life at half the step keeps to a cycle
+/// (RepeatsAtPeriodOneOrTwo of half's evaluation). A period-2 orbit at half the step does not stand
+/// in for a period-1 one; a stable orbit the life does not keep to is not evidence of the gait.
 bool CertifiedAtBothSteps(const WalkerAnalysis& at_step, const WalkerAnalysis& half);
 
 /// `pdw analyze --json`: {gait, evaluation, touchdowns, coordinates, fixed_point, floquet,

@@ -57,8 +57,8 @@ TEST(ChampionCertification, TheAnalysisOnTwoThreadsIsTheSameBitsAsOnOne) {
 }
 
 // evolution.certify_half_step: the reference walker's orbit is the body's (certified at 1 and 0.5
-// ms), the quick job's seed-4 walker's is the step grid's (certified at 1 ms only; docs/search.md).
-// Would fail were the half-step analysis not made, made at the same step, or its verdict ignored.
+// ms), the quick job's seed-4 walkers' are the step grid's (certified at 1 ms only; docs/search.md).
+// Would fail were the half-step judgement not made, made at the same step, or its verdict ignored.
 TEST(ChampionCertification, AtHalfTheStepTooTheReferenceWalkerStaysAndTheQuickJobsSeedFourGoes) {
   Config reference = ReferenceConfig();
   reference.evolution.certify_half_step = true;
@@ -69,39 +69,70 @@ TEST(ChampionCertification, AtHalfTheStepTooTheReferenceWalkerStaysAndTheQuickJo
 
   Config quick = LoadConfig(testing_support::SourcePath("configs/quick.yaml"));
   quick.evolution.certify_half_step = false;  // quick.yaml asks for it since session 11
-  const Genome walker = LoadGenome(testing_support::SourcePath("tests/refine/data/quick_seed4_body13797.json"), quick);
+  const auto body = [&](const char* file) {
+    return LoadGenome(testing_support::SourcePath(std::string("tests/refine/data/") + file), quick);
+  };
+  const Genome walker = body("quick_seed4_body13797.json");
   log.clear();
   EXPECT_TRUE(CertifyChampion(walker, quick, &log)) << "certified at the search's step";
-  EXPECT_EQ(log.size(), 1u) << "no second analysis without the option";
+  EXPECT_EQ(log.size(), 1u) << "no second judgement without the option";
+
+  // With the option its life at 0.5 ms is judged first: 22 class steps, but it keeps to no cycle
+  // (return error 0.0623 at period 1, the tolerance is 0.02), so no orbit is searched at either
+  // step. Would fail were the life judged after Newton (two lines) or its cycle not asked for.
   quick.evolution.certify_half_step = true;
   log.clear();
   EXPECT_FALSE(CertifyChampion(walker, quick, &log));
-  ASSERT_EQ(log.size(), 2u);
-  EXPECT_NE(log[0].find(", certified"), std::string::npos) << log[0];
-  EXPECT_NE(log[1].find("not certified"), std::string::npos) << log[1];
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_EQ(log[0],
+            "at half the step: walk, 22 class steps, its life keeps to no cycle of period 1 or 2 within 0.02 "
+            "(period 1: 0.0623), not certified");
 
-  // Body 17403 of the same run: certified at 1 ms, but its life at 0.5 ms has 11 class steps, too
-  // few for any certificate, so no orbit is searched there. Would fail were the half step's life
-  // not judged before Newton (the line would say "no orbit found" or name a period).
-  const Genome short_at_half =
-      LoadGenome(testing_support::SourcePath("tests/refine/data/quick_seed4_body17403.json"), quick);
+  // Body 17403 of the same run: at 0.5 ms its life has 11 class steps, too few for any certificate.
   log.clear();
-  EXPECT_FALSE(CertifyChampion(short_at_half, quick, &log));
-  ASSERT_EQ(log.size(), 2u);
-  EXPECT_NE(log[0].find("max |multiplier| 0.896, certified"), std::string::npos) << log[0];
-  EXPECT_EQ(log[1], "at half the step: walk, 11 class steps, too few to certify, not certified");
+  EXPECT_FALSE(CertifyChampion(body("quick_seed4_body17403.json"), quick, &log));
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_EQ(log[0], "at half the step: walk, 11 class steps, too few to certify, not certified");
 
-  // Seed 1's body 3313: at 0.5 ms there are two period-1 orbits near its gait. Newton from the
-  // half-step life finds a stable one (0.9076); continued from the 1 ms orbit it finds an unstable
-  // one (3.298), and that is the 1 ms orbit's continuation. Would fail were the half-step orbit
-  // searched from the life instead of continued.
+  // Body 15091: its life at 0.5 ms keeps to period 1 (within 0.0146), so both orbits are searched;
+  // certified at 1 ms (0.8584), unstable at 0.5 ms (1.089). Would fail were a life on a cycle taken
+  // for a certificate, or the orbit at half the step not searched.
+  log.clear();
+  EXPECT_FALSE(CertifyChampion(body("quick_seed4_body15091.json"), quick, &log));
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_NE(log[0].find("period 1, max |multiplier| 0.8584, certified"), std::string::npos) << log[0];
+  EXPECT_EQ(log[1].rfind("at half the step: walk, 27 class steps, period 1, max |multiplier| 1.089, not certified", 0),
+            0u)
+      << log[1];
+}
+
+// Seed 1's body 3313: at 0.5 ms there are two period-1 orbits near its gait. Newton from the
+// half-step life finds a stable one (0.9076); continued from the 1 ms orbit it finds an unstable
+// one (3.298), and that is the 1 ms orbit's continuation. The certify hook refuses the body before
+// that (its life at 0.5 ms keeps to no cycle: 0.0229 at period 2), so the continuation is asked
+// directly. Would fail were the half-step orbit searched from the life instead of continued.
+TEST(ChampionCertification, AtHalfTheStepTheOrbitIsContinuedNotSearchedAfresh) {
+  Config quick = LoadConfig(testing_support::SourcePath("configs/quick.yaml"));
   const Genome two_orbits =
       LoadGenome(testing_support::SourcePath("tests/refine/data/quick_seed1_body3313.json"), quick);
-  log.clear();
+  std::vector<std::string> log;
   EXPECT_FALSE(CertifyChampion(two_orbits, quick, &log));
-  ASSERT_EQ(log.size(), 2u);
-  EXPECT_NE(log[0].find("period 1, max |multiplier| 0.857, certified"), std::string::npos) << log[0];
-  EXPECT_NE(log[1].find("period 1, max |multiplier| 3.298, not certified"), std::string::npos) << log[1];
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_NE(log[0].find("keeps to no cycle of period 1 or 2 within 0.02 (period 2: 0.0229)"), std::string::npos)
+      << log[0];
+
+  const WalkerAnalysis a = CertifyingAnalysis(two_orbits, quick);
+  ASSERT_TRUE(IsCertifiedChampion(a, TargetGait::kAny));
+  EXPECT_NE(CertificationSummary(a, TargetGait::kAny).find("period 1, max |multiplier| 0.857, certified"),
+            std::string::npos);
+  WalkerAnalysisOptions options;
+  options.robustness = false;
+  options.periods = {1, 2};
+  const WalkerAnalysis half = AnalyzeAtHalfTheStep(two_orbits, quick, a, options);
+  EXPECT_NE(CertificationSummary(half, TargetGait::kAny).find("period 1, max |multiplier| 3.298, not certified"),
+            std::string::npos)
+      << CertificationSummary(half, TargetGait::kAny);
+  EXPECT_FALSE(CertifiedAtBothSteps(a, half));
 }
 
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {

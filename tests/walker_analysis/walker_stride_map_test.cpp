@@ -154,22 +154,30 @@ TEST(WalkerAnalysis, TheSlopeSweepContinuesAPeriodTwoOrbitAtItsPeriod) {
   EXPECT_EQ(p.attractor_period, 2);  // and the attractor from it repeats every second stride
 }
 
-// "Certified at both steps" is one orbit's: at the same period at half the time step. Made-up
-// analyses: would fail were the period not compared, or either certificate not asked.
+// "Certified at both steps" is one orbit's: at the same period at half the time step, with the
+// life there keeping to a cycle. Made-up analyses: would fail were the period not compared, either
+// certificate not asked, or the half step's life not asked to repeat at period 1 or 2.
 TEST(WalkerAnalysis, CertifiedAtBothStepsIsOneOrbitAtOnePeriod) {
-  auto orbit = [](bool converged, int period, bool stable) {
+  auto orbit = [](bool converged, int period, bool stable, int life_period = 1, bool life_periodic = true) {
     WalkerAnalysis a;
     a.fixed_point.converged = converged;
     a.fixed_point.period = period;
     a.floquet.stable = stable;
+    a.evaluation.limit_cycle.period = life_period;
+    a.evaluation.limit_cycle.periodic = life_periodic;
     return a;
   };
   EXPECT_TRUE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, true)));
   EXPECT_TRUE(CertifiedAtBothSteps(orbit(true, 2, true), orbit(true, 2, true)));
+  EXPECT_TRUE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, true, 2))) << "a life of period 2 keeps to it too";
   EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 2, true), orbit(true, 1, true))) << "another orbit";
   EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, false)));
   EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(false, 1, true)));
   EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, false), orbit(true, 1, true)));
+  EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, true, 1, false))) << "the life off its cycle";
+  EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, true, 4))) << "a life of period 4";
+  // The config step's life is not asked: a certify_top candidate need not have repeated there.
+  EXPECT_TRUE(CertifiedAtBothSteps(orbit(true, 1, true, 1, false), orbit(true, 1, true)));
 }
 
 // At half the step the analysis continues the orbit found at the config's step: Newton starts from
