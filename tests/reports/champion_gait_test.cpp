@@ -43,6 +43,21 @@ TEST(ChampionGait, ReferenceWalkerIsTheCertifiedPeriodOneWalkThatAnalyzeFinds) {
   EXPECT_FALSE(d.bifurcation.Any());
 }
 
+// The orbit certified at both steps, but the life at half the step held to a cycle it cannot keep
+// to: with a tolerance of 1e-12 no life "repeats", while Newton's orbit and multipliers do not read
+// the tolerance. The page's third case. Would fail were CertifiedAtBothSteps not to ask the life,
+// or half_orbit_certified to ask it.
+TEST(ChampionGait, AnOrbitWhoseLifeKeepsToNoCycleIsNotCertifiedAtBothSteps) {
+  SyntheticChampion ref = ReferenceWalker();
+  ref.config.simulation.limit_cycle_tolerance = 1e-12;
+  const ChampionGait g = AnalyzeChampion({"reference", ref.genome, ref.config, ""});
+  EXPECT_TRUE(g.certified);
+  EXPECT_TRUE(g.half_step_analysed);
+  EXPECT_TRUE(g.half_orbit_certified) << g.half_verdict;
+  EXPECT_FALSE(g.half_certified);
+  EXPECT_NE(g.half_verdict.find("0.7474"), std::string::npos) << g.half_verdict;
+}
+
 // The planar runner search's period-2 body (tests/walker_analysis/data/planar_period2.*): certified
 // at the run's 1 ms, no orbit at 0.5 ms (docs/search.md). The page must not call it certified
 // outright. Would fail were the half-step analysis skipped, made at the run's own step, or its
