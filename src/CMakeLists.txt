@@ -73,7 +73,6 @@ add_subdirectory(mpi)  # pdw::mpi: the launcher's environment and, when MPI is f
 # (docs/analysis.md). It knows no ODE: the map is a callable, so it is tested on closed-form maps.
 add_library(pdw_analysis
   analysis/stride_map.cpp
-  analysis/parallel_indices.cpp
   analysis/fixed_point.cpp
   analysis/floquet.cpp
   analysis/continuation.cpp

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "analysis/parallel_indices.hpp"
+#include "util/parallel_indices.hpp"
 
 namespace pdw {
 

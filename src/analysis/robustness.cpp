@@ -7,7 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "analysis/parallel_indices.hpp"
+#include "util/parallel_indices.hpp"
 
 namespace pdw {
 

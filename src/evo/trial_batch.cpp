@@ -1,13 +1,11 @@
 #include "evo/trial_batch.hpp"
 
-#include <algorithm>
 #include <cassert>
-#include <exception>
 #include <map>
 #include <mutex>
 #include <stdexcept>
-#include <thread>
-#include <vector>
+
+#include "util/parallel_indices.hpp"
 
 namespace pdw {
 namespace {
@@ -58,26 +56,7 @@ const TrialFunction& TrialFunctionFor(const std::string& kind, const std::string
 bool RunTrialsOnThreads(const TrialFunction& f, int first, int count, int threads, std::span<std::string> out,
                         const std::atomic<bool>& stop) {
   assert(count >= 0 && out.size() == static_cast<std::size_t>(count) && threads >= 1);
-  std::atomic<int> next{0};
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
-  auto work = [&](std::size_t t) {
-    try {
-      for (int k = next++; k < count && !stop.load(); k = next++) out[static_cast<std::size_t>(k)] = f(first + k);
-    } catch (...) {
-      errors[t] = std::current_exception();
-      next = count;  // the others stop after their trial in hand
-    }
-  };
-  const int n = std::max(1, std::min(threads, count));
-  if (n == 1) {
-    work(0);
-  } else {
-    std::vector<std::jthread> pool;
-    for (int t = 0; t < n; ++t) pool.emplace_back(work, static_cast<std::size_t>(t));
-  }
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
-  return !stop.load();
+  return ForEachIndex(count, threads, [&](int k) { out[static_cast<std::size_t>(k)] = f(first + k); }, &stop);
 }
 
 }  // namespace pdw

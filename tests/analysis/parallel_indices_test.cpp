@@ -1,6 +1,7 @@
-// ForEachIndex: the independent pieces of an analysis on threads (analysis/parallel_indices.hpp).
+// ForEachIndex: the independent pieces of an analysis or of a batch on threads
+// (util/parallel_indices.hpp).
 
-#include "analysis/parallel_indices.hpp"
+#include "util/parallel_indices.hpp"
 
 #include <gtest/gtest.h>
 
@@ -41,6 +42,27 @@ TEST(ForEachIndex, AnExceptionReachesTheCallerAndTheRestIsSkipped) {
   // The thread that threw stops the hand-out: the other, 1 ms a call, is far from index 500 then.
   EXPECT_LT(after.load(), 499);
   EXPECT_THROW(ForEachIndex(3, 0, [](int) {}), std::invalid_argument);
+}
+
+// The stop flag of a batch (RunTrialsOnThreads): once set, no call starts and the return says so.
+// Would fail were the flag read only before the first call, or the return not report it.
+TEST(ForEachIndex, NoCallStartsOnceStopIsSet) {
+  for (int threads : {1, 2}) {
+    std::atomic<bool> stop{false};
+    std::atomic<int> calls{0};
+    const bool finished = ForEachIndex(
+        1000, threads,
+        [&](int i) {
+          ++calls;
+          if (i == 10) stop = true;
+        },
+        &stop);
+    EXPECT_FALSE(finished);
+    // Index 10 sets the flag; each thread may have taken one more index before it read it.
+    EXPECT_LE(calls.load(), 11 + threads) << threads << " threads";
+    std::atomic<bool> never{false};
+    EXPECT_TRUE(ForEachIndex(5, threads, [](int) {}, &never));
+  }
 }
 
 }  // namespace
