@@ -52,11 +52,12 @@ struct ChampionGait {
   bool certified = false;   ///< converged and every multiplier inside the unit circle
   std::string verdict;      ///< the walker analysis's one sentence
   /// The same analysis at half world.time_step (AtHalfTheTimeStep), made only when `certified`: an
-  /// orbit certified at both steps is the body's, one certified at the run's step only is the step
-  /// grid's (docs/analysis.md, "at half the time step").
+  /// orbit certified at both steps, with the life there keeping to it, is the body's; one certified
+  /// at the run's step only is the step grid's; one certified at both whose half-step life does not
+  /// keep to it is not evidence of the gait (docs/analysis.md, "at half the time step").
   bool half_step_analysed = false;
   double time_step = 0;     ///< the run's world.time_step (unit: s)
-  bool half_certified = false;       ///< CertifiedAtBothSteps: the orbit, and the life keeping to it
+  bool half_certified = false;       ///< CertifiedAtBothSteps: the orbit, and the life keeping to it (LifeKeepsToTheOrbit)
   bool half_orbit_certified = false; ///< the orbit alone: certified at half the step, at the same period
   std::string half_verdict;
   AnalysisFigureData figures;

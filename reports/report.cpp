@@ -172,7 +172,7 @@ void GaitHtml(std::ostringstream& h, const ChampionGait& g, const std::string& f
     row("certified", "yes, at both time steps (" + step + " and " + half + ")");
   } else if (g.half_orbit_certified) {
     row("certified", "at " + step + " only: at " + half + ", " + g.half_verdict +
-                         ", but the body's life there keeps to no cycle of period 1 or 2");
+                         ", but the body's life there does not keep to it");
   } else {
     row("certified", "at " + step + " only, an orbit of the step grid: at " + half + ", " + g.half_verdict);
   }

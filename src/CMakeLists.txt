@@ -81,8 +81,8 @@ add_library(pdw_analysis
   analysis/bifurcation_csv.cpp
 )
 add_library(pdw::analysis ALIAS pdw_analysis)
-# NOTE: the same include root as pdw_core (src/), for "analysis/..." and the header-only evo/random.hpp;
-# it does not link pdw_core.
+# NOTE: the same include root as pdw_core (src/), for "analysis/..." and the header-only evo/random.hpp
+# and util/parallel_indices.hpp; it does not link pdw_core.
 target_include_directories(pdw_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pdw_analysis
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads

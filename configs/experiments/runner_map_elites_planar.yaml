@@ -4,8 +4,10 @@
 # a stepping stone even while its bodies fall within a few strides, where the portfolio of
 # runner_search_planar.yaml converged on skips and gallops (flight and double support in one
 # stride; docs/search.md, "Searching for a runner"). Otherwise that config: the staged fitness
-# crediting only runners, 25,600 bodies, the slope and launch state evolved, and the certificate
-# at both time steps. Experiment config for Makefile.experiments (seed and output folder are set there).
+# crediting only runners, 25,600 bodies, the slope and launch state evolved; but the certificate
+# here is at both time steps (certify_half_step), which runner_search_planar.yaml does not ask, so
+# a runner certified at 1 ms only stops that search and not this one (build/bench/search_compare
+# judges every run at 1 ms). Experiment config for Makefile.experiments (seed and output folder are set there).
 world:
   slope_deg: 20
   feet: true

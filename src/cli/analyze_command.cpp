@@ -208,8 +208,8 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
       const bool orbit_at_both = IsCertified(*half) && half->fixed_point.period == a.fixed_point.period;
       const char* both = !IsCertified(a)                  ? "none at the config's step"
                          : CertifiedAtBothSteps(a, *half) ? "certified at both steps"
-                         : orbit_at_both ? "certified at the config's step only (at half the step the life keeps to no cycle "
-                                           "of period 1 or 2)"
+                         : orbit_at_both ? "certified at the config's step only (at half the step the life does not keep "
+                                           "to the orbit)"
                                          : "certified at the config's step only (an orbit of the step grid)";
       std::printf("orbit: %s\n", both);
     }

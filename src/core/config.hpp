@@ -275,7 +275,8 @@ struct EvolutionDef {
   /// Certify at half the step too (docs/search.md, "the certificates at half the time step"): the
   /// stride map carries world.time_step, so an orbit found at it can be the step grid's; with this,
   /// a body is certified (certify_top, stop_certified) only when the analysis at half the step
-  /// certifies it as well, at twice the certification's cost. Needs certify_top.
+  /// certifies it as well and the life there keeps to that orbit; that life is judged first, so a
+  /// body refused by it costs no Newton search. At up to twice the certification's cost. Needs certify_top.
   bool certify_half_step = false;      ///< certify again at half world.time_step (a gait of the body, not of the grid)
   MapElitesDef map_elites;             ///< evolution.map_elites.*: the archive and its variation
   bool operator==(const EvolutionDef&) const = default;

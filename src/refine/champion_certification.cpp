@@ -46,9 +46,10 @@ std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target) {
 bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std::string>* log, int threads) {
   const TargetGait target = config.fitness.target_gait;
   // NOTE: with certify_half_step the life at half the step is judged first, before any Newton
-  // search: it must have the class steps and keep to a cycle (CertifiedAtBothSteps asks both), and
-  // a life is a fraction of a second against an analysis's seconds. On the quick job's seed 4 it
-  // refused 12 of 18 candidates, among them 5 whose orbit at 1 ms was not certified either.
+  // search: a certificate at both steps needs its class steps (IsCertifiedChampion) and its
+  // repeating at a divisor of the orbit's period 1 or 2 (CertifiedAtBothSteps), and a life is a
+  // fraction of a second against an analysis's seconds. On the quick job's seed 4 it refused 13 of
+  // 18 candidates, 4 of them not certified at 1 ms either (docs/search.md, "The half-step life first").
   if (config.evolution.certify_half_step) {
     const Evaluation life = Evaluate(genome, AtHalfTheTimeStep(config));
     const std::string head = "at half the step: " + std::string(ToString(life.gait.gait)) + ", " +

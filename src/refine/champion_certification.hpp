@@ -29,9 +29,10 @@ std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target);
 
 /// The certify hook's judgement of a body (evolution.certify_top, stop_certified): IsCertifiedChampion
 /// of CertifyingAnalysis for fitness.target_gait, and with evolution.certify_half_step the same at
-/// half world.time_step for the same orbit (AnalyzeAtHalfTheStep, CertifiedAtBothSteps). With that
-/// option the life at half the step is judged first: one without HasCertifiableSteps, or keeping to
-/// no cycle (RepeatsAtPeriodOneOrTwo), is refused with no orbit searched at either step. `log`
+/// half world.time_step for the same orbit, with the life there keeping to it (AnalyzeAtHalfTheStep,
+/// CertifiedAtBothSteps). With that option the life at half the step is judged first: one without
+/// HasCertifiableSteps, or repeating at neither period 1 nor 2 (RepeatsAtPeriodOneOrTwo), is
+/// refused with no orbit searched at either step. `log`
 /// receives one line per judgement made (CertificationSummary for an analysis), those at half the
 /// step prefixed "at half the step: ". The analyses run on `threads` threads; the verdict does not
 /// depend on them.

@@ -46,7 +46,8 @@ double PeriodError(const LimitCycle& c);
 
 /// The life keeps to a cycle a certificate accepts: it repeats at period 1 or 2 within the
 /// tolerance it was judged with (LimitCycle::periodic). The stop_certified candidates' screen, and
-/// the life's part of a certificate at half the time step (walker_analysis/walker_analysis.hpp).
+/// the certify hook's first judgement of the life at half the time step
+/// (refine/champion_certification.cpp; the certificate itself asks LifeKeepsToTheOrbit).
 inline bool RepeatsAtPeriodOneOrTwo(const LimitCycle& c) { return c.periodic && (c.period == 1 || c.period == 2); }
 
 /// Judges the crossings. `tolerance` is the largest mean return distance (dimensionless) that counts

@@ -1,7 +1,8 @@
 #pragma once
 // Independent pieces of one job on a few threads of this process: the 2n stride returns of a
 // finite-difference Jacobian, the samples of a fraction estimate (pdw::analysis), the trials of a
-// batch and the bodies of a generation (pdw::evo, evo/trial_batch.hpp). Each index writes its own
+// batch (pdw::evo, RunTrialsOnThreads in evo/trial_batch.hpp; a generation's bodies still have
+// ThreadBackend's own loop, which also reuses identical genomes). Each index writes its own
 // slot, so what the caller assembles is the same bits for any number of threads. Header-only:
 // pdw::analysis links no other pdw library.
 

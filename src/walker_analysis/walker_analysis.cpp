@@ -430,7 +430,12 @@ WalkerAnalysis AnalyzeAtHalfTheStep(const Genome& genome, const Config& config, 
 
 bool CertifiedAtBothSteps(const WalkerAnalysis& at_step, const WalkerAnalysis& half) {
   return IsCertified(at_step) && IsCertified(half) && half.fixed_point.period == at_step.fixed_point.period &&
-         RepeatsAtPeriodOneOrTwo(half.evaluation.limit_cycle);
+         LifeKeepsToTheOrbit(half);
+}
+
+bool LifeKeepsToTheOrbit(const WalkerAnalysis& a) {
+  const LimitCycle& life = a.evaluation.limit_cycle;
+  return a.fixed_point.converged && life.periodic && life.period > 0 && a.fixed_point.period % life.period == 0;
 }
 
 Continuation SweepSlope(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,

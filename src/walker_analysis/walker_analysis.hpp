@@ -128,10 +128,15 @@ WalkerAnalysis AnalyzeAtHalfTheStep(const Genome& genome, const Config& config, 
                                     WalkerAnalysisOptions options);
 
 /// The orbit is the body's, not the step grid's: certified in `at_step` and, at the same period, in
-/// `half` (AnalyzeAtHalfTheStep), and the body's own life at half the step keeps to a cycle
-/// (RepeatsAtPeriodOneOrTwo of half's evaluation). A period-2 orbit at half the step does not stand
-/// in for a period-1 one; a stable orbit the life does not keep to is not evidence of the gait.
+/// `half` (AnalyzeAtHalfTheStep), and the body's own life at half the step keeps to that orbit's
+/// cycle (LifeKeepsToTheOrbit). A period-2 orbit at half the step does not stand in for a period-1
+/// one; a stable orbit the life does not keep to is not evidence of the gait.
 bool CertifiedAtBothSteps(const WalkerAnalysis& at_step, const WalkerAnalysis& half);
+
+/// The analysis's own life repeats, within simulation.limit_cycle_tolerance, at a period that
+/// divides its orbit's (LimitCycle::periodic; a life's period is the shortest that repeats, so a
+/// period-1 life keeps to a period-2 orbit, a period-2 life not to a period-1 one).
+bool LifeKeepsToTheOrbit(const WalkerAnalysis& a);
 
 /// `pdw analyze --json`: {gait, evaluation, touchdowns, coordinates, fixed_point, floquet,
 /// robustness, verdict}.

@@ -45,17 +45,22 @@ TEST(ChampionGait, ReferenceWalkerIsTheCertifiedPeriodOneWalkThatAnalyzeFinds) {
 
 // The orbit certified at both steps, but the life at half the step held to a cycle it cannot keep
 // to: with a tolerance of 1e-12 no life "repeats", while Newton's orbit and multipliers do not read
-// the tolerance. The page's third case. Would fail were CertifiedAtBothSteps not to ask the life,
-// or half_orbit_certified to ask it.
-TEST(ChampionGait, AnOrbitWhoseLifeKeepsToNoCycleIsNotCertifiedAtBothSteps) {
+// the tolerance. The page's third case, in its words. Would fail were CertifiedAtBothSteps not to
+// ask the life, half_orbit_certified to ask it, or the page to call the orbit the step grid's.
+TEST(ChampionGait, AnOrbitWhoseLifeDoesNotKeepToItIsNotCertifiedAtBothStepsOnThePage) {
   SyntheticChampion ref = ReferenceWalker();
   ref.config.simulation.limit_cycle_tolerance = 1e-12;
-  const ChampionGait g = AnalyzeChampion({"reference", ref.genome, ref.config, ""});
-  EXPECT_TRUE(g.certified);
-  EXPECT_TRUE(g.half_step_analysed);
-  EXPECT_TRUE(g.half_orbit_certified) << g.half_verdict;
-  EXPECT_FALSE(g.half_certified);
-  EXPECT_NE(g.half_verdict.find("0.7474"), std::string::npos) << g.half_verdict;
+  const fs::path run = FreshDir("life_off_report") / "run";
+  WriteSyntheticRun(run.string(), {8, 3, 5, 25.0, true}, ref);
+  ReportOptions options;
+  options.render = false;
+  BuildReport({run.string()}, (run.parent_path() / "report").string(), options);
+  const std::string html = ReadText(run.parent_path() / "report" / "index.html");
+  const std::size_t row = html.find("at 0.001 s only: at 0.0005 s, walk: a period-1 limit cycle, stable");
+  ASSERT_NE(row, std::string::npos) << html.substr(html.find("certified"), 300);
+  EXPECT_NE(html.find("0.7474", row), std::string::npos);
+  EXPECT_NE(html.find("but the body&#39;s life there does not keep to it", row), std::string::npos)
+      << html.substr(row, 300);
 }
 
 // The planar runner search's period-2 body (tests/walker_analysis/data/planar_period2.*): certified

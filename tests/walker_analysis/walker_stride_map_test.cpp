@@ -155,8 +155,8 @@ TEST(WalkerAnalysis, TheSlopeSweepContinuesAPeriodTwoOrbitAtItsPeriod) {
 }
 
 // "Certified at both steps" is one orbit's: at the same period at half the time step, with the
-// life there keeping to a cycle. Made-up analyses: would fail were the period not compared, either
-// certificate not asked, or the half step's life not asked to repeat at period 1 or 2.
+// life there keeping to it. Made-up analyses: would fail were the period not compared, either
+// certificate not asked, or the half step's life not asked to repeat at a divisor of the period.
 TEST(WalkerAnalysis, CertifiedAtBothStepsIsOneOrbitAtOnePeriod) {
   auto orbit = [](bool converged, int period, bool stable, int life_period = 1, bool life_periodic = true) {
     WalkerAnalysis a;
@@ -169,13 +169,16 @@ TEST(WalkerAnalysis, CertifiedAtBothStepsIsOneOrbitAtOnePeriod) {
   };
   EXPECT_TRUE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, true)));
   EXPECT_TRUE(CertifiedAtBothSteps(orbit(true, 2, true), orbit(true, 2, true)));
-  EXPECT_TRUE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, true, 2))) << "a life of period 2 keeps to it too";
+  EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, true, 2))) << "a period-2 life is off a period-1 orbit";
+  EXPECT_TRUE(CertifiedAtBothSteps(orbit(true, 2, true), orbit(true, 2, true, 1))) << "a period-1 life keeps to a period-2 orbit";
+  EXPECT_TRUE(CertifiedAtBothSteps(orbit(true, 4, true), orbit(true, 4, true, 4))) << "pdw analyze's period 4";
   EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 2, true), orbit(true, 1, true))) << "another orbit";
   EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, false)));
   EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(false, 1, true)));
   EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, false), orbit(true, 1, true)));
   EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, true, 1, false))) << "the life off its cycle";
   EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, true, 4))) << "a life of period 4";
+  EXPECT_FALSE(CertifiedAtBothSteps(orbit(true, 1, true), orbit(true, 1, true, 0, false))) << "too few touchdowns";
   // The config step's life is not asked: a certify_top candidate need not have repeated there.
   EXPECT_TRUE(CertifiedAtBothSteps(orbit(true, 1, true, 1, false), orbit(true, 1, true)));
 }
