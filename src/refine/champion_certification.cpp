@@ -78,8 +78,13 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
     // NOTE: only a divisor of the orbit's period is searched there; a period-1 orbit standing in
     // for a period-2 one is another orbit.
     if (IsCertifiedChampion(half, target) && !both) {
-      line += " at its period, but the orbit at the search's step has period " + std::to_string(a.fixed_point.period) +
-              ": not certified";
+      if (half.fixed_point.period != a.fixed_point.period) {
+        line += " at its period, but the orbit at the search's step has period " + std::to_string(a.fixed_point.period) +
+                ": not certified";
+      } else {  // the screen above passed a life of period 1 or 2 that is not this orbit's
+        line += " there, but its life at half the step does not keep to it (it repeats at period " +
+                std::to_string(half.evaluation.limit_cycle.period) + "): not certified";
+      }
     }
     log->push_back(line);
   }
