@@ -170,7 +170,7 @@ ChampionGait AnalyzeChampion(const ChampionBody& body, int threads) {
     const WalkerAnalysis half = AnalyzeAtHalfTheStep(body.genome, body.config, a, options);
     g.half_step_analysed = true;
     g.half_certified = CertifiedAtBothSteps(a, half);
-    g.half_orbit_certified = IsCertified(half) && half.fixed_point.period == a.fixed_point.period;
+    g.half_orbit_certified = OrbitCertifiedAtBothSteps(a, half);
     g.half_verdict = half.verdict;
   }
 

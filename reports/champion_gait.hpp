@@ -58,7 +58,7 @@ struct ChampionGait {
   bool half_step_analysed = false;
   double time_step = 0;     ///< the run's world.time_step (unit: s)
   bool half_certified = false;       ///< CertifiedAtBothSteps: the orbit, and the life keeping to it (LifeKeepsToTheOrbit)
-  bool half_orbit_certified = false; ///< the orbit alone: certified at half the step, at the same period
+  bool half_orbit_certified = false; ///< OrbitCertifiedAtBothSteps: the orbit alone
   std::string half_verdict;
   AnalysisFigureData figures;
 };

@@ -205,7 +205,7 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
     if (half) {
       std::printf("at half the time step (%.4g s): %s\n", j["half_step"]["time_step"].get<double>(),
                   half->verdict.c_str());
-      const bool orbit_at_both = IsCertified(*half) && half->fixed_point.period == a.fixed_point.period;
+      const bool orbit_at_both = OrbitCertifiedAtBothSteps(a, *half);
       const char* both = !IsCertified(a)                  ? "none at the config's step"
                          : CertifiedAtBothSteps(a, *half) ? "certified at both steps"
                          : orbit_at_both ? "certified at the config's step only (at half the step the life does not keep "

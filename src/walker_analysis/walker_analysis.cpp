@@ -429,8 +429,11 @@ WalkerAnalysis AnalyzeAtHalfTheStep(const Genome& genome, const Config& config, 
 }
 
 bool CertifiedAtBothSteps(const WalkerAnalysis& at_step, const WalkerAnalysis& half) {
-  return IsCertified(at_step) && IsCertified(half) && half.fixed_point.period == at_step.fixed_point.period &&
-         LifeKeepsToTheOrbit(half);
+  return OrbitCertifiedAtBothSteps(at_step, half) && LifeKeepsToTheOrbit(half);
+}
+
+bool OrbitCertifiedAtBothSteps(const WalkerAnalysis& at_step, const WalkerAnalysis& half) {
+  return IsCertified(at_step) && IsCertified(half) && half.fixed_point.period == at_step.fixed_point.period;
 }
 
 bool LifeKeepsToTheOrbit(const WalkerAnalysis& a) {

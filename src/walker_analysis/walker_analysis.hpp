@@ -133,6 +133,9 @@ WalkerAnalysis AnalyzeAtHalfTheStep(const Genome& genome, const Config& config, 
 /// one; a stable orbit the life does not keep to is not evidence of the gait.
 bool CertifiedAtBothSteps(const WalkerAnalysis& at_step, const WalkerAnalysis& half);
 
+/// The orbit's part of CertifiedAtBothSteps alone: certified in both, at the same period.
+bool OrbitCertifiedAtBothSteps(const WalkerAnalysis& at_step, const WalkerAnalysis& half);
+
 /// The analysis's own life repeats, within simulation.limit_cycle_tolerance, at a period that
 /// divides its orbit's (LimitCycle::periodic; a life's period is the shortest that repeats, so a
 /// period-1 life keeps to a period-2 orbit, a period-2 life not to a period-1 one).

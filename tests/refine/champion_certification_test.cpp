@@ -88,9 +88,17 @@ TEST(ChampionCertification, AtHalfTheStepTooTheReferenceWalkerStaysAndTheQuickJo
             "at half the step: walk, 22 class steps, its life keeps to no cycle of period 1 or 2 within 0.02 "
             "(period 1: 0.0623), not certified");
 
-  // Body 17403 of the same run: at 0.5 ms its life has 11 class steps, too few for any certificate.
+  // Body 17403 of the same run: certified at 1 ms, but at 0.5 ms its life has 11 class steps, too
+  // few for any certificate.
+  const Genome short_at_half = body("quick_seed4_body17403.json");
+  quick.evolution.certify_half_step = false;
   log.clear();
-  EXPECT_FALSE(CertifyChampion(body("quick_seed4_body17403.json"), quick, &log));
+  EXPECT_TRUE(CertifyChampion(short_at_half, quick, &log));
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_NE(log[0].find("max |multiplier| 0.896, certified"), std::string::npos) << log[0];
+  quick.evolution.certify_half_step = true;
+  log.clear();
+  EXPECT_FALSE(CertifyChampion(short_at_half, quick, &log));
   ASSERT_EQ(log.size(), 1u);
   EXPECT_EQ(log[0], "at half the step: walk, 11 class steps, too few to certify, not certified");
 
