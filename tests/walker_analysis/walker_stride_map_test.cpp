@@ -205,6 +205,17 @@ TEST(WalkerAnalysis, AtHalfTheStepTheOrbitIsContinuedFromTheConfigsStep) {
   WalkerAnalysisOptions wrong = o;
   wrong.guess = Eigen::VectorXd::Zero(3);
   EXPECT_THROW(AnalyzeWalker(g, c, wrong), std::invalid_argument);
+  // Only the orbit's own period is searched there: the period-1 orbit asked for as a period-2 one
+  // is found on the 2-fold map (twice the strides per Jacobian), reported at its least period, 1,
+  // and is not the same orbit. Would fail were the half-step analysis to search its own list of
+  // periods whatever the orbit's.
+  WalkerAnalysis as_period_two = a;
+  as_period_two.fixed_point.period = 2;
+  const WalkerAnalysis twofold = AnalyzeAtHalfTheStep(g, c, as_period_two, o);
+  ASSERT_TRUE(twofold.fixed_point.converged);
+  EXPECT_EQ(twofold.fixed_point.period, 1);
+  EXPECT_GT(twofold.fixed_point.map_evaluations, half.fixed_point.map_evaluations);
+  EXPECT_FALSE(CertifiedAtBothSteps(as_period_two, twofold));
 }
 
 TEST(WalkerAnalysis, RobustnessIsTheSameForAnyNumberOfThreads) {
