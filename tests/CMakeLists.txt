@@ -23,6 +23,7 @@ add_executable(core_tests
   sim/sim_state_test.cpp
   sim/aligned_steps_test.cpp
   sim/body_layout_test.cpp
+  sim/torso_spring_test.cpp
   sim/metrics_test.cpp
   sim/trajectory_test.cpp
   sim/evaluate_stop_test.cpp

@@ -152,6 +152,11 @@ struct BodyDef {
   double leg_mass_position = 0.5;      ///< point_masses: each leg's mass sits this fraction of the leg length below the hip (b / l) (range [0, 1])
   double point_inertia = 1e-6;         ///< point_masses: each part's inertia about its own centre (unit: kg m^2, range [1e-09, 1])
   bool ignore_scuffing = false;        ///< the swing foot passes through the incline until it has passed the stance foot
+  // A bisecting hip spring (Wisse, Schwab and van der Helm 2004): it holds the torso at the legs'
+  // mean angle, so that the torso's pitch acts on the legs' common pitch. Off by default.
+  double torso_spring_stiffness = 0.0; ///< torque per radian of the torso away from the legs' bisector (unit: N m rad^-1, range [0, 1000])
+  double torso_spring_damping = 0.0;   ///< (unit: N m s rad^-1, range [0, 100])
+  double torso_height = 0.0;           ///< the torso box's centre above the hip axis, along the torso (unit: m, range [-0.5, 0.5])
   bool operator==(const BodyDef&) const = default;
 };
 

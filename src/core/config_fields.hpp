@@ -72,6 +72,9 @@ void VisitConfigFields(Config& c, Visitor& v) {
   // NOTE: the floor is not 0: ODE needs a positive-definite inertia for every body.
   v.Number("point_inertia", c.body.point_inertia, {1e-9, 1.0}, "kg m^2");
   v.Bool("ignore_scuffing", c.body.ignore_scuffing);
+  v.Number("torso_spring_stiffness", c.body.torso_spring_stiffness, {0.0, 1000.0}, "N m rad^-1");
+  v.Number("torso_spring_damping", c.body.torso_spring_damping, {0.0, 100.0}, "N m s rad^-1");
+  v.Number("torso_height", c.body.torso_height, {-0.5, 0.5}, "m");
   v.EndSection();
 
   // NOTE: the floors keep eq. 1 and eq. 2 finite: with every floor >= 1e-9 and the distance and

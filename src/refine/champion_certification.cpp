@@ -55,7 +55,12 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
     const std::string head = "at half the step: " + std::string(ToString(life.gait.gait)) + ", " +
                              std::to_string(life.gait.class_steps) + " class steps, ";
     if (!HasCertifiableSteps(life.gait, target)) {
-      if (log) log->push_back(head + "too few to certify, not certified");
+      // A hop's 30 class steps are not "too few" for a runner: they are not a run's.
+      const bool other_class = TargetClassSteps(life.gait, target) == 0 && life.gait.class_steps > 0;
+      if (log) {
+        log->push_back(head + (other_class ? "not a " + std::string(ToString(target)) + ", not certified"
+                                           : "too few to certify, not certified"));
+      }
       return false;
     }
     const LimitCycle& lc = life.limit_cycle;

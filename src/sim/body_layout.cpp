@@ -94,7 +94,7 @@ BodyLayout LayOutBody(const WalkerSpec& s) {
   torso.origin = Vector3d::Zero();
   torso.frame = body_rot;
   torso.pieces.push_back({GeomInfo::Shape::kBox, GeomRole::kTorso, Side::kCentre, Vector3d::Constant(s.torso_side),
-                          Vector3d::Zero(), s.torso_mass});
+                          Vector3d(0, 0, s.torso_height), s.torso_mass});
   for (int leg = 0; leg < 2; ++leg) {
     const Side side = leg == 0 ? Side::kLeft : Side::kRight;
     const Side opposite = leg == 0 ? Side::kRight : Side::kLeft;
@@ -132,7 +132,7 @@ BodyLayout LayOutBody(const WalkerSpec& s) {
   for (int i = 0; i < kPartCount; ++i) {
     PartLayout& p = body.parts[i];
     if (s.point_masses) {
-      p.com_local = i == static_cast<int>(Part::kTorso) ? Vector3d::Zero() : leg_point;
+      p.com_local = i == static_cast<int>(Part::kTorso) ? Vector3d(0, 0, s.torso_height) : leg_point;
       p.mass = 0;
       for (const PieceLayout& piece : p.pieces) p.mass += piece.mass;
       // NOTE: a point has no inertia about itself, but ODE needs a positive-definite one.

@@ -84,6 +84,19 @@ OdeWalker::OdeWalker(const BodyLayout& layout, const WalkerSpec& s) : spec_(s) {
   hip_angle_offset_ = s.split0;
   SetHingeSpring(hip_split_, s.hip_stiffness, s.hip_damping, hip_angle_offset_ - s.hip_rest, s.time_step);
 
+  if (s.torso_stiffness > 0 || s.torso_damping > 0) {
+    // Each part's inertia about the hip axis, as laid out (the leg springs' travel is ignored).
+    const auto about_axis = [&](Part part) {
+      const PartLayout& p = layout.part(part);
+      const Vector3d r = p.Com() - layout.hip_point[0];
+      return axis.dot(p.frame * p.inertia * p.frame.transpose() * axis) + p.mass * axis.cross(r).squaredNorm();
+    };
+    const double torso_i = about_axis(Part::kTorso);
+    const double left_i = about_axis(Part::kUpperLeft) + about_axis(Part::kLowerLeft);
+    const double right_i = about_axis(Part::kUpperRight) + about_axis(Part::kLowerRight);
+    torso_mode_inverse_inertia_ = 1.0 / torso_i + 0.25 / left_i + 0.25 / right_i;
+  }
+
   for (int leg = 0; leg < 2; ++leg) {
     dJointID j = dJointCreateSlider(w, nullptr);
     dJointAttach(j, leg == 0 ? ul : ur, leg == 0 ? ll : lr);
@@ -244,6 +257,7 @@ void OdeWalker::StepBy(double h) {
   if (!spec_.rigid_legs) {
     for (SliderSpring& k : knee_) k.BeforeStep();
   }
+  if (torso_mode_inverse_inertia_ > 0) AddTorsoSpringTorques(h);
   dWorldStep(world_->get(), h);
   if (other) SetSpringsFor(spec_.time_step);
   if (spec_.planar) HoldPlane();
@@ -260,6 +274,40 @@ void OdeWalker::SetSpringsFor(double h) {
   // NOTE: locked legs (rigid_legs) keep their hard stops: no spring to re-time.
   if (!spec_.rigid_legs) {
     for (SliderSpring& k : knee_) k.SetTimeStep(h);
+  }
+}
+
+// The torso's pitch relative to the left leg is minus hip_torso_'s angle (it grows as the left leg
+// turns positively relative to the torso); the legs' bisector is half the split from the left leg.
+double OdeWalker::TorsoFromBisector() const {
+  return -dJointGetHingeAngle(hip_torso_) + 0.5 * dJointGetHingeAngle(hip_split_);
+}
+double OdeWalker::TorsoFromBisectorRate() const {
+  return -dJointGetHingeAngleRate(hip_torso_) + 0.5 * dJointGetHingeAngleRate(hip_split_);
+}
+
+void OdeWalker::AddTorsoSpringTorques(double h) {
+  // The bisecting spring couples three bodies, so no ODE joint stop can carry it as the hip and leg
+  // springs are carried: it is a torque tau on the torso and -tau/2 on each leg. In its own mode
+  // (inertia I, the legs free), with Omega = k h^2 / I and theta = max(0, 1 - 1/Omega),
+  //   tau = -k (d + theta h v) - c v, with v the rate d' at the end of the step (v = d' + h tau / I:
+  //   ODE's step is symplectic Euler), so
+  //   tau = -(k d + (c + theta k h) d') / (1 + (c h + theta k h^2) / I).
+  // For Omega <= 1 (theta = 0) the spring is symplectic Euler's, whose energy error stays bounded,
+  // where an implicit spring (theta = 1, as ODE's ERP/CFM make the hip and leg springs) would damp
+  // the mode by about 2 pi omega h a period. A stiffer spring on a light torso gets theta > 0 and
+  // stays stable (|eigenvalue|^2 = 1/Omega) where an explicit one would blow up at omega h = 2.
+  // The damper is always taken at the end of the step, so it cannot overshoot.
+  const double k = spec_.torso_stiffness, c = spec_.torso_damping, inv_i = torso_mode_inverse_inertia_;
+  const double omega2 = k * h * h * inv_i;
+  const double theta = omega2 > 1.0 ? 1.0 - 1.0 / omega2 : 0.0;
+  const double d = TorsoFromBisector(), rate = TorsoFromBisectorRate();
+  const double tau = -(k * d + (c + theta * k * h) * rate) / (1.0 + (c * h + theta * k * h * h) * inv_i);
+  dVector3 a;
+  dJointGetHingeAxis(hip_torso_, a);
+  dBodyAddTorque(bodies_[static_cast<int>(Part::kTorso)], tau * a[0], tau * a[1], tau * a[2]);
+  for (Part leg : {Part::kUpperLeft, Part::kUpperRight}) {
+    dBodyAddTorque(bodies_[static_cast<int>(leg)], -0.5 * tau * a[0], -0.5 * tau * a[1], -0.5 * tau * a[2]);
   }
 }
 
@@ -329,6 +377,8 @@ EnergyTerms OdeWalker::Energy() const {
   for (const SliderSpring& k : knee_) e.elastic += k.Energy();
   const double dtheta = InterLegAngle() - spec_.hip_rest;
   e.elastic += 0.5 * spec_.hip_stiffness * dtheta * dtheta;
+  const double dtorso = TorsoFromBisector();
+  e.elastic += 0.5 * spec_.torso_stiffness * dtorso * dtorso;
   for (const Made& c : made_) e.elastic += 0.5 * spec_.contact_stiffness * c.depth * c.depth;
   return e;
 }

@@ -92,6 +92,10 @@ class OdeWalker {
   /// Each leg spring's extension from rest (unit: m; negative is compression).
   double LegExtension(Foot f) const { return knee_[static_cast<int>(f)].Extension(); }
   double LegSpringEnergy() const { return knee_[0].Energy() + knee_[1].Energy(); }
+  /// The torso's angle from the legs' bisector about the hip axis, 0 at launch (unit: rad), and its
+  /// rate (unit: rad s^-1): what the bisecting hip spring (spec.torso_stiffness) acts on.
+  double TorsoFromBisector() const;
+  double TorsoFromBisectorRate() const;
   /// Foot reference point: sphere centre, or the lower leg's end cap centre (unit: m).
   Eigen::Vector3d FootPoint(Foot f) const;
   /// Height of a leg's lowest point above the incline (unit: m).
@@ -119,6 +123,7 @@ class OdeWalker {
 
  private:
   void SetSpringsFor(double h);
+  void AddTorsoSpringTorques(double h);
 
   const WalkerSpec& spec_;
   std::unique_ptr<OdeWorld> world_;
@@ -138,6 +143,9 @@ class OdeWalker {
   std::vector<dContactGeom> hits_;   // Collide: kMaxContactsPerShape per shape
   std::vector<int> hit_count_;       // Collide: per shape
   double hip_angle_offset_ = 0;  // InterLegAngle = offset - hinge angle
+  // The bisecting spring's mode (torso against the legs' mean) has inertia I with 1/I = 1/I_torso +
+  // 1/(4 I_left) + 1/(4 I_right) about the hip axis, with the legs free (unit: kg^-1 m^-2).
+  double torso_mode_inverse_inertia_ = 0;
   void HoldPlane();
   void UpdateSwinging(const std::array<bool, 2>& touching);
   dSurfaceParameters surface_{};

@@ -55,6 +55,9 @@ WalkerSpec MakeWalkerSpec(const Genome& g, const Config& c) {
   s.hip_stiffness = ToSi(Gene::kappa_hip, g[Gene::kappa_hip]);
   s.hip_damping = ToSi(Gene::C_hip, g[Gene::C_hip]);
   s.hip_rest = c.body.hip_rest_deg * kDeg;
+  s.torso_stiffness = c.body.torso_spring_stiffness;
+  s.torso_damping = c.body.torso_spring_damping;
+  s.torso_height = c.body.torso_height;
 
   s.planar = c.body.planar;
   s.point_masses = c.body.point_masses;

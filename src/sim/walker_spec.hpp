@@ -29,7 +29,7 @@ struct WalkerSpec {
   double time_step = 0.001;      ///< (unit: s)
 
   // Body
-  double torso_mass = 0;         ///< the box at the hip (unit: kg)
+  double torso_mass = 0;         ///< the box on the hip axis (unit: kg)
   double torso_side = 0;         ///< the box is a cube of this side (unit: m)
   double hip_width = 0;          ///< distance between the two legs along the hip axis (unit: m)
   CapsuleSpec upper;             ///< upper leg: its top cap centre is on the hip axis
@@ -50,10 +50,13 @@ struct WalkerSpec {
   double hip_stiffness = 0;      ///< between the legs (unit: N m rad^-1)
   double hip_damping = 0;        ///< (unit: N m s rad^-1)
   double hip_rest = 0;           ///< rest angle between the legs (unit: rad)
+  double torso_stiffness = 0;    ///< bisecting hip spring: torso to the legs' mean angle (unit: N m rad^-1; 0: none)
+  double torso_damping = 0;      ///< (unit: N m s rad^-1)
+  double torso_height = 0;       ///< the torso's centre above the hip axis, along the torso (unit: m)
 
   // Model options of the 2D literature (docs/validation.md); all off for the paper's 3D body.
   bool planar = false;           ///< motion held in the sagittal plane: no sideways motion, roll or yaw
-  bool point_masses = false;     ///< each part's mass is a point (torso: at the hip; legs: leg_mass_position)
+  bool point_masses = false;     ///< each part's mass is a point (torso: torso_height above the hip; legs: leg_mass_position)
   bool rigid_legs = false;       ///< the leg sliders are locked at their rest length (point_masses implies it)
   double leg_mass_position = 0.5;///< point_masses: each leg's mass this far below the hip, as a fraction of LegLength()
   double point_inertia = 1e-6;   ///< point_masses: each part's inertia about its centre, on every axis (unit: kg m^2, > 0)

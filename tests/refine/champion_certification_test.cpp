@@ -143,6 +143,21 @@ TEST(ChampionCertification, AtHalfTheStepTheOrbitIsContinuedNotSearchedAfresh) {
   EXPECT_FALSE(CertifiedAtBothSteps(a, half));
 }
 
+// A runner search's candidate whose life at half the step is another gait: session 14's planar
+// MAP-Elites search with scuffing ignored (docs/search.md), seed 2's body 5170, a hop of 30 class
+// steps at 0.5 ms. Its steps are not a run's, which the log must say rather than "too few"; and no
+// orbit is searched (one line). Would fail were the hop's steps counted for a runner.
+TEST(ChampionCertification, AHalfStepLifeOfAnotherGaitIsRefusedAsThatGait) {
+  Config runner = LoadConfig(testing_support::SourcePath("configs/experiments/runner_map_elites_planar.yaml"));
+  runner.body.ignore_scuffing = true;
+  const Genome hopper =
+      LoadGenome(testing_support::SourcePath("tests/refine/data/planar_runner_seed2_body5170.json"), runner);
+  std::vector<std::string> log;
+  EXPECT_FALSE(CertifyChampion(hopper, runner, &log));
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_EQ(log[0], "at half the step: hop, 30 class steps, not a run, not certified");
+}
+
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {
   Config c = ReferenceConfig();
   Genome faller = ReferenceGenome(c);

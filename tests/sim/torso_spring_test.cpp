@@ -1,0 +1,191 @@
+// The bisecting hip spring (body.torso_spring_*) against physics: in free fall the torso and the
+// legs' common pitch form one linear oscillator with a closed-form period; the spring's internal
+// torques conserve angular momentum; its energy is the walker's elastic energy; and a stiff spring
+// on a light torso stays stable where an explicit torque would blow up.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "sim/body_layout.hpp"
+#include "sim/ode_walker.hpp"
+
+namespace pdw {
+namespace {
+
+/// A plain body floating free of the incline, no gravity: torso cube on the axle, two straight rigid
+/// legs side by side (no split), no feet, no arms, no hip spring (the legs' split is not excited).
+WalkerSpec FloatingSpec(double torso_stiffness, double torso_height) {
+  WalkerSpec s;
+  s.gravity = 0.0;
+  s.time_step = 0.001;
+  s.contact_stiffness = 2e5;
+  s.contact_damping = 1e3;
+  s.torso_mass = 4.0;
+  s.torso_side = 0.15;
+  s.hip_width = 0.2;
+  s.upper = {0.02, 0.4, 1.0};
+  s.lower = {0.015, 0.35, 0.6};
+  s.arm = {0.02, 0.3, 0.0};
+  s.feet = false;
+  s.rigid_legs = true;
+  s.drop_height = 1.0;
+  s.torso_stiffness = torso_stiffness;
+  s.torso_height = torso_height;
+  return s;
+}
+
+/// The launch layout with the torso turning at `rate` (unit: rad s^-1) about the hip axis and the
+/// legs still: the spring then trades that motion between the torso and the legs.
+BodyLayout SpinningTorso(const WalkerSpec& spec, double rate) {
+  BodyLayout layout = LayOutBody(spec);
+  PartLayout& torso = layout.parts[static_cast<int>(Part::kTorso)];
+  torso.angular_velocity = layout.hip_axis * rate;
+  // A torso centre off the axle moves with the turn.
+  torso.velocity += torso.angular_velocity.cross(torso.Com() - torso.origin);
+  return layout;
+}
+
+/// Mean period of a signal from its upward zero crossings (linear interpolation between samples).
+double MeasuredPeriod(const std::vector<double>& x, double dt) {
+  std::vector<double> crossings;
+  for (std::size_t i = 1; i < x.size(); ++i) {
+    if (x[i - 1] < 0 && x[i] >= 0) crossings.push_back((i - 1 + x[i - 1] / (x[i - 1] - x[i])) * dt);
+  }
+  if (crossings.size() < 2) return 0.0;
+  return (crossings.back() - crossings.front()) / (crossings.size() - 1);
+}
+
+/// The whole body's angular momentum about its centre of mass (unit: kg m^2 s^-1).
+Eigen::Vector3d AngularMomentum(const OdeWalker& ode, const BodyLayout& layout) {
+  double mass = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  for (int i = 0; i < kPartCount; ++i) {
+    mass += layout.parts[i].mass;
+    com += layout.parts[i].mass * ode.pose(static_cast<Part>(i)).position;
+  }
+  com /= mass;
+  Eigen::Vector3d l = Eigen::Vector3d::Zero();
+  for (int i = 0; i < kPartCount; ++i) {
+    const PartLayout& p = layout.parts[i];
+    const Pose pose = ode.pose(static_cast<Part>(i));
+    const Eigen::Matrix3d r = pose.rotation.toRotationMatrix();
+    l += p.mass * (pose.position - com).cross(ode.linear_velocity(static_cast<Part>(i))) +
+         r * p.inertia * r.transpose() * ode.angular_velocity(static_cast<Part>(i));
+  }
+  return l;
+}
+
+struct Flight {
+  std::vector<double> from_bisector;  // TorsoFromBisector, every step
+  double energy_error = 0;            // largest |E(t) - E(0)| over E(0)'s kinetic part
+  double momentum_error = 0;          // largest |L(t) - L(0)| over |L(0)|
+  double kinetic0 = 0;                // the launch's kinetic energy (unit: J)
+};
+
+Flight Fly(const WalkerSpec& spec, double rate, double seconds) {
+  const BodyLayout layout = SpinningTorso(spec, rate);
+  OdeWalker ode(layout, spec);
+  ode.Collide();
+  const double e0 = ode.Energy().Total(), k0 = ode.Energy().kinetic;
+  const Eigen::Vector3d l0 = AngularMomentum(ode, layout);
+  Flight f;
+  f.kinetic0 = k0;
+  for (int i = 0; i < static_cast<int>(seconds / spec.time_step); ++i) {
+    EXPECT_FALSE(ode.Collide().any);
+    ode.Step();
+    f.from_bisector.push_back(ode.TorsoFromBisector());
+    f.energy_error = std::max(f.energy_error, std::abs(ode.Energy().Total() - e0) / k0);
+    f.momentum_error = std::max(f.momentum_error, (AngularMomentum(ode, layout) - l0).norm() / l0.norm());
+  }
+  return f;
+}
+
+/// Each part's inertia about the hip axis through the hip (unit: kg m^2), from the layout.
+double AboutHipAxis(const BodyLayout& layout, Part part) {
+  const PartLayout& p = layout.part(part);
+  const Eigen::Vector3d& a = layout.hip_axis;
+  return a.dot(p.frame * p.inertia * p.frame.transpose() * a) +
+         p.mass * a.cross(p.Com() - layout.hip_point[0]).squaredNorm();
+}
+
+TEST(TorsoSpring, InFreeFallTheTorsoAndTheLegsOscillateAtTheTwoBodyFrequency) {
+  // Torso (inertia I_t about its centre, on the axle) against the legs (mass m_L, centre r below the
+  // hip): with no gravity the body's centre of mass stays put, so the hip moves and the legs turn
+  // with the reduced inertia I_L' = I_L,hip - m_L^2 r^2 / (M + m_L). The spring k acts on the
+  // difference of the two angles, and the motion is exactly linear: omega^2 = k (1/I_t + 1/I_L').
+  const double k = 20.0;
+  const WalkerSpec spec = FloatingSpec(k, 0.0);
+  const BodyLayout layout = LayOutBody(spec);
+  const double i_t = AboutHipAxis(layout, Part::kTorso);
+  double i_legs = 0, m_legs = 0;
+  Eigen::Vector3d legs_com = Eigen::Vector3d::Zero();
+  for (Part p : {Part::kUpperLeft, Part::kLowerLeft, Part::kUpperRight, Part::kLowerRight}) {
+    i_legs += AboutHipAxis(layout, p);
+    m_legs += layout.part(p).mass;
+    legs_com += layout.part(p).mass * layout.part(p).Com();
+  }
+  legs_com /= m_legs;
+  const double r2 = layout.hip_axis.cross(legs_com - layout.hip_point[0]).squaredNorm();
+  const double reduced = i_legs - m_legs * m_legs * r2 / (spec.torso_mass + m_legs);
+  const double expected = 2 * std::numbers::pi / std::sqrt(k * (1 / i_t + 1 / reduced));
+
+  const Flight f = Fly(spec, 0.5, 3.0);
+  const double period = MeasuredPeriod(f.from_bisector, spec.time_step);
+  // omega h = 0.07: symplectic Euler's period error is of order (omega h)^2 / 24 = 2e-4.
+  EXPECT_NEAR(period / expected, 1.0, 2e-3) << "period " << period << " s, closed form " << expected << " s";
+}
+
+TEST(TorsoSpring, ItsTorquesAreInternalAndItsEnergyIsCounted) {
+  // The torso 0.1 m above the axle, so that the torso's turn moves its centre too.
+  const Flight f = Fly(FloatingSpec(20.0, 0.1), 0.5, 3.0);
+  double amplitude = 0;
+  for (double d : f.from_bisector) amplitude = std::max(amplitude, std::abs(d));
+  EXPECT_GT(amplitude, 0.01);  // the spring was worked
+  // Torques of -tau/2 on each leg against tau on the torso sum to zero: any other split turns the
+  // body by the spring's impulse, of the order of the momentum itself. Measured 4.7e-8, where the
+  // same flight without the spring gives 1.5e-8: ODE's own step.
+  EXPECT_LT(f.momentum_error, 1e-6);
+  // The kinetic energy that goes into the spring comes back: symplectic Euler's energy error is
+  // bounded, of order omega h = 0.07 of the oscillation's energy, not a drift (measured 0.0052).
+  // An uncounted spring energy would show the whole exchange; a torque of the wrong sign, or the
+  // implicit form's damping of 2 pi omega h a period (measured 0.28 with theta = 1), would not
+  // return it.
+  EXPECT_LT(f.energy_error, 0.05);
+}
+
+TEST(TorsoSpring, AStiffSpringOnALightTorsoStaysStable) {
+  // A 1 kg cube of 3 cm: k h^2 / I = 7 in the spring's mode, past an explicit torque's limit of 4
+  // (omega h = 2), where the explicit torque grows the deflection about 4.5-fold a step. Held, the
+  // spring can store no more than the launch's kinetic energy: k d^2 / 2 <= E_kin.
+  WalkerSpec spec = FloatingSpec(1000.0, 0.0);
+  spec.torso_mass = 1.0;
+  spec.torso_side = 0.03;
+  const Flight f = Fly(spec, 0.5, 1.0);
+  const double bound = std::sqrt(2 * f.kinetic0 / spec.torso_stiffness);
+  for (double d : f.from_bisector) ASSERT_LT(std::abs(d), bound);
+  EXPECT_LT(f.momentum_error, 1e-6);
+}
+
+TEST(TorsoSpring, TheTorsoHeightLiftsTheTorsosCentreAlongTheTorso) {
+  const WalkerSpec flat = FloatingSpec(0.0, 0.0);
+  const WalkerSpec raised = FloatingSpec(0.0, 0.12);
+  const BodyLayout a = LayOutBody(flat), b = LayOutBody(raised);
+  // Upright, the legs set the lowest point, so the hip stays where it was and the torso rises.
+  EXPECT_NEAR((b.part(Part::kTorso).Com() - b.hip_point[0]).z() - (a.part(Part::kTorso).Com() - a.hip_point[0]).z(),
+              0.12, 1e-12);
+  EXPECT_NEAR(b.hip_point[0].z(), a.hip_point[0].z(), 1e-12);
+  // Point masses put the torso's mass there too.
+  WalkerSpec point = raised;
+  point.point_masses = true;
+  const BodyLayout c = LayOutBody(point);
+  EXPECT_NEAR((c.part(Part::kTorso).Com() - c.hip_point[0]).z(), (b.part(Part::kTorso).Com() - b.hip_point[0]).z(),
+              1e-12);
+}
+
+}  // namespace
+}  // namespace pdw
