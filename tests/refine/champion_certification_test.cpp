@@ -144,12 +144,12 @@ TEST(ChampionCertification, AtHalfTheStepTheOrbitIsContinuedNotSearchedAfresh) {
 }
 
 // A runner search's candidate whose life at half the step is another gait: session 14's planar
-// MAP-Elites search with scuffing ignored (docs/search.md), seed 2's body 5170, a hop of 30 class
+// MAP-Elites search with the swing foot let through (docs/search.md), seed 2's body 5170, a hop of 30 class
 // steps at 0.5 ms. Its steps are not a run's, which the log must say rather than "too few"; and no
 // orbit is searched (one line). Would fail were the hop's steps counted for a runner.
 TEST(ChampionCertification, AHalfStepLifeOfAnotherGaitIsRefusedAsThatGait) {
-  Config runner = LoadConfig(testing_support::SourcePath("configs/experiments/runner_map_elites_planar.yaml"));
-  runner.body.ignore_scuffing = true;
+  const Config runner =
+      LoadConfig(testing_support::SourcePath("configs/experiments/runner_map_elites_planar_free_swing.yaml"));
   const Genome hopper =
       LoadGenome(testing_support::SourcePath("tests/refine/data/planar_runner_seed2_body5170.json"), runner);
   std::vector<std::string> log;
