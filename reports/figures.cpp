@@ -308,7 +308,7 @@ Figure WriteArchiveFigure(const std::string& dir, const RunData& run) {
   auto label = [](const std::string& name, const std::string& unit) { return unit.empty() ? name : name + " (" + unit + ")"; };
   Figure f{"archive", "MAP-Elites archive: " + run.name,
            "Each filled cell of the archive over " + x_name + " and " + y_name + ", coloured by its elite's "
-           "fitness and lettered with its gait class (W walk, R run, H hop, B bound, L slide, O roll, S stand, "
+           "fitness and lettered with its gait class (W walk, R run, H hop, K skip, B bound, L slide, O roll, S stand, "
            "F fall); empty cells are white. The table below gives the best body of each class.",
            {"archive_cells.csv"}};
   std::ostringstream csv;
@@ -316,8 +316,11 @@ Figure WriteArchiveFigure(const std::string& dir, const RunData& run) {
   const double dx = (m.x_max - m.x_min) / m.x_bins, dy = (m.y_max - m.y_min) / m.y_bins;
   for (const ArchiveCell& c : run.archive) {
     const std::string cls(ToString(c.gait));
-    // NOTE: slide and stand share a first letter with others, so every class has its own letter.
-    const char* letter = c.gait == GaitClass::kSlide ? "L" : c.gait == GaitClass::kRoll ? "O" : nullptr;
+    // NOTE: slide, roll and skip share a first letter with others, so every class has its own letter.
+    const char* letter = c.gait == GaitClass::kSlide ? "L"
+                         : c.gait == GaitClass::kRoll ? "O"
+                         : c.gait == GaitClass::kSkip ? "K"
+                                                      : nullptr;
     const std::string l = letter ? letter : std::string(1, static_cast<char>(std::toupper(cls[0])));
     csv << c.cell_x << ',' << c.cell_y << ',' << Num(m.x_min + c.cell_x * dx) << ',' << Num(m.x_min + (c.cell_x + 1) * dx)
         << ',' << Num(m.y_min + c.cell_y * dy) << ',' << Num(m.y_min + (c.cell_y + 1) * dy) << ',' << Num(c.fitness) << ','

@@ -33,8 +33,8 @@ enum class FitnessFunction {
 
 /// Which gait's steps the cycle fitnesses (certified_steps, staged) and a run's certification credit.
 enum class TargetGait {
-  kAny,   ///< "any": the steps of the body's own class, whichever (walk, run, hop, bound; sim/gait.hpp)
-  kWalk,  ///< "walk": only a body of class walk has steps; any other class (run, hop, bound) has none
+  kAny,   ///< "any": the steps of the body's own class, whichever (walk, run, skip, hop, bound; sim/gait.hpp)
+  kWalk,  ///< "walk": only a body of class walk has steps; any other class (run, skip, hop, bound) has none
   kRun,   ///< "run": only a body of class run has steps
 };
 

@@ -98,8 +98,8 @@ std::span<const std::string_view> OriginNames() {
 }
 
 std::span<const std::string_view> GaitClassNames() {
-  static const std::array<std::string_view, 8> names = [] {
-    std::array<std::string_view, 8> n{};
+  static const std::array<std::string_view, kGaitClassCount> names = [] {
+    std::array<std::string_view, kGaitClassCount> n{};
     for (std::size_t i = 0; i < n.size(); ++i) n[i] = ToString(static_cast<GaitClass>(i));
     return n;
   }();

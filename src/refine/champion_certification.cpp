@@ -55,8 +55,9 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
     const std::string head = "at half the step: " + std::string(ToString(life.gait.gait)) + ", " +
                              std::to_string(life.gait.class_steps) + " class steps, ";
     if (!HasCertifiableSteps(life.gait, target)) {
-      // A hop's 30 class steps are not "too few" for a runner: they are not a run's.
-      const bool other_class = TargetClassSteps(life.gait, target) == 0 && life.gait.class_steps > 0;
+      // A skip's 57 class steps are not "too few" for a runner: they are not a run's.
+      const bool other_class = (target == TargetGait::kWalk && life.gait.gait != GaitClass::kWalk) ||
+                               (target == TargetGait::kRun && life.gait.gait != GaitClass::kRun);
       if (log) {
         log->push_back(head + (other_class ? "not a " + std::string(ToString(target)) + ", not certified"
                                            : "too few to certify, not certified"));

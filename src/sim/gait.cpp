@@ -12,7 +12,7 @@ namespace pdw {
 
 namespace {
 
-constexpr std::array<std::string_view, 8> kClassNames = {"fall", "stand", "slide", "roll",
+constexpr std::array<std::string_view, kGaitClassCount> kClassNames = {"fall", "stand", "slide", "roll", "skip",
                                                          "hop",  "bound", "run",   "walk"};
 
 constexpr int Index(Foot f) { return static_cast<int>(f); }
@@ -31,6 +31,9 @@ std::optional<GaitClass> ParseGaitClass(std::string_view name) {
 
 StrideKind KindOf(const Stride& s, const GaitCriteria& c) {
   if (s.other_phase < 0) return StrideKind::kOneFoot;
+  // NOTE: the other foot landing twice is no alternating stride, whatever its phases: it is one half
+  // of a skip (each foot lands twice in turn), whose other half is a one-foot stride.
+  if (s.other_landings >= 2) return StrideKind::kTwice;
   if (s.other_phase < c.together_phase || s.other_phase > 1.0 - c.together_phase) return StrideKind::kTogether;
   const double min_time = c.phase_min_share * s.duration;
   const bool flight = s.flight >= min_time;
@@ -43,7 +46,7 @@ StrideKind KindOf(const Stride& s, const GaitCriteria& c) {
   // strike (flight, but not airborne) does not make it a run. Without an airborne phase a stride
   // is never running, so a gait with no flight phase is never `run`.
   if (!airborne && !double_support) return StrideKind::kWalking;
-  // Both (a skip), or double support with chatter in the air.
+  // Both (a gallop's stride: flight and double support), or double support with chatter in the air.
   return StrideKind::kMixed;
 }
 
@@ -117,7 +120,10 @@ void GaitRecorder::Add(const StepSnapshot& s) {
     mine.s.start = s.time;
     mine.x = x;
     Open& other = open_[1 - f];
-    if (other.open && other.s.other_phase < 0) other.s.other_phase = s.time;
+    if (other.open) {
+      if (other.s.other_phase < 0) other.s.other_phase = s.time;
+      ++other.s.other_landings;
+    }
   }
 }
 
@@ -193,13 +199,21 @@ void Classify(GaitSummary& g, std::span<const Stride> strides, bool fell, const 
     g.gait = GaitClass::kRoll;
     return;
   }
-  std::array<int, 5> count{};
+  std::array<int, 6> count{};
   for (const Stride& s : strides) ++count[static_cast<std::size_t>(KindOf(s, c))];
   const int one_foot = count[static_cast<std::size_t>(StrideKind::kOneFoot)];
+  const int twice = count[static_cast<std::size_t>(StrideKind::kTwice)];
   const int together = count[static_cast<std::size_t>(StrideKind::kTogether)];
   const int walking = count[static_cast<std::size_t>(StrideKind::kWalking)];
   const int running = count[static_cast<std::size_t>(StrideKind::kRunning)];
-  // "Half the strides or more", in integers so that no rounding decides a class.
+  // "Half the strides or more", in integers so that no rounding decides a class. A skip's strides
+  // alternate one-foot and twice, half each, so it is tested first: otherwise its one-foot half
+  // makes it a hop, or a stride less of them a run by the irregular-gait rule below.
+  if (one_foot > 0 && 2 * (one_foot + twice) >= n && 3 * twice >= n) {
+    g.gait = GaitClass::kSkip;
+    g.class_steps = one_foot + twice;
+    return;
+  }
   if (2 * one_foot >= n) {
     g.gait = GaitClass::kHop;
     g.class_steps = one_foot;

@@ -25,11 +25,14 @@ enum class GaitClass {
   kStand,  ///< moved less than one leg length down the slope in its whole life
   kSlide,  ///< the feet slip: contact points slide at half the body's speed or more
   kRoll,   ///< a wheel: feet big against the legs, legs that hardly swing, or no steps
+  kSkip,   ///< each foot lands twice in turn (L R R L L ...), a flight or not between the landings
   kHop,    ///< one foot lands repeatedly while the other does not (half the strides or more)
   kBound,  ///< the feet land together (half the strides or more)
   kRun,    ///< alternating feet, a flight phase in (nearly) every stride, duty factors below 0.5
   kWalk,   ///< alternating feet, double support and no flight in most strides, duty factors >= 0.5
 };
+/// How many classes there are (kWalk is the last).
+inline constexpr std::size_t kGaitClassCount = static_cast<std::size_t>(GaitClass::kWalk) + 1;
 std::string_view ToString(GaitClass c);
 /// Parses a class name; nullopt when unknown.
 std::optional<GaitClass> ParseGaitClass(std::string_view name);
@@ -81,12 +84,13 @@ struct Stride {
   double airborne = 0;         ///< time in it with neither foot touching nor within flight_clearance (unit: s, <= flight)
   double double_support = 0;   ///< time in it with both feet touching (unit: s)
   double other_phase = -1;     ///< first touchdown of the other foot in it, as a fraction of it; -1: none
+  int other_landings = 0;      ///< touchdowns of the other foot in it: 1 in an alternating gait
 };
 
 /// What a stride is, by its footfalls and phases (docs/gaits.md): running needs an airborne phase
 /// (a flight phase clear of the incline); walking has double support and no flight, or passes the
 /// support from foot to foot at an instant with no airborne phase (a rigid-legged walker).
-enum class StrideKind { kOneFoot, kTogether, kWalking, kRunning, kMixed };
+enum class StrideKind { kOneFoot, kTwice, kTogether, kWalking, kRunning, kMixed };
 StrideKind KindOf(const Stride& s, const GaitCriteria& c);
 
 /// The descriptors and class of one life. Times are fractions of the life; lengths in m.

@@ -21,6 +21,7 @@
 #include "sim/evaluate.hpp"
 #include "sim/noise.hpp"
 #include "walker_analysis/trial_codec.hpp"
+#include "walker_analysis/walker_section.hpp"
 #include "walker_analysis/walker_stride_map.hpp"
 
 namespace pdw {
@@ -310,6 +311,7 @@ void RegisterWalkerAnalysisTrials() {
 }
 
 WalkerAnalysis AnalyzeWalker(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options) {
+  ValidateForOrbitAnalysis(config, "the gait analysis");
   Validate(options);
   WalkerAnalysis a;
   a.evaluation = Evaluate(genome, config);

@@ -2,9 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <utility>
 
 namespace pdw {
+
+void ValidateForOrbitAnalysis(const Config& config, const std::string& use) {
+  const BodyDef& b = config.body;
+  const std::pair<const char*, double> keys[] = {{"body.torso_spring_stiffness", b.torso_spring_stiffness},
+                                                 {"body.torso_spring_damping", b.torso_spring_damping},
+                                                 {"body.torso_height", b.torso_height}};
+  for (const auto& [key, value] : keys) {
+    if (value == 0) continue;
+    char v[32];
+    std::snprintf(v, sizeof v, "%g", value);
+    ThrowConfigError(config, key,
+                     std::string(v) + " makes the torso's pitch a degree of freedom, which the orbit analysis holds "
+                         "fixed as a symmetry of a torso free on its axle; " + use +
+                         " needs body.torso_spring_stiffness, torso_spring_damping and torso_height at 0");
+  }
+}
+
 
 using Eigen::Matrix3d;
 using Eigen::Quaterniond;

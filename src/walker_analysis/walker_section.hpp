@@ -56,6 +56,13 @@
 
 namespace pdw {
 
+/// Refuses `config` (InputError naming the key) when its torso is not free on its axle: a bisecting
+/// hip spring (body.torso_spring_stiffness, torso_spring_damping) or a torso off the axle
+/// (body.torso_height) makes the torso's pitch a degree of freedom of its own, which this section
+/// drops as a symmetry (above). `use` says what needed the analysis, for the message.
+void ValidateForOrbitAnalysis(const Config& config, const std::string& use);
+
+
 /// Builds and reads the section state of one body (its layout fixes the joints' frames).
 class WalkerSection {
  public:

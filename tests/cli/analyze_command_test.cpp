@@ -34,7 +34,7 @@ std::filesystem::path TempDir(const std::string& name) {
 
 bool OneLine(const std::string& s) { return std::count(s.begin(), s.end(), '\n') == 1; }
 
-// --half-step: the planar period-2 orbit of the runner search is certified at the search's 1 ms
+// --half-step: the planar period-2 orbit of the runner search (a skip) is certified at the search's 1 ms
 // step and gone at 0.5 ms (docs/search.md), so the two analyses must differ; were the flag to
 // analyse at the same step, or not at all, this fails.
 TEST(AnalyzeCommand, HalfTheTimeStepTellsAGaitOfTheStepGridFromOneOfTheBody) {
@@ -54,7 +54,7 @@ TEST(AnalyzeCommand, HalfTheTimeStepTellsAGaitOfTheStepGridFromOneOfTheBody) {
   // The same, as text: the verdict at each step and what it means for the certificate.
   const CommandResult t = Pdw("analyze " + body);
   ASSERT_EQ(t.code, 0) << t.out;
-  EXPECT_NE(t.out.find("at half the time step (0.0005 s): run: no periodic orbit found"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("at half the time step (0.0005 s): skip: no periodic orbit found"), std::string::npos) << t.out;
   EXPECT_NE(t.out.find("orbit: certified at the config's step only"), std::string::npos) << t.out;
 }
 

@@ -56,7 +56,7 @@ Individual Sample(std::int64_t id, DeathReason death) {
   e.limit_cycle.crossings = 9;
   e.limit_cycle.period = 2;
   e.limit_cycle.return_error = {0.5, 0.0625 + double(id), 0.25};
-  e.gait.gait = static_cast<GaitClass>(id % 8);
+  e.gait.gait = static_cast<GaitClass>(static_cast<std::size_t>(id) % kGaitClassCount);
   e.gait.class_steps = 3 + static_cast<int>(id);
   e.gait.strides = 5 + static_cast<int>(id);
   e.gait.duty_factor = {0.625, 0.5625 + 0.0078125 * double(id)};

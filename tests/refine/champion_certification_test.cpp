@@ -144,18 +144,19 @@ TEST(ChampionCertification, AtHalfTheStepTheOrbitIsContinuedNotSearchedAfresh) {
 }
 
 // A runner search's candidate whose life at half the step is another gait: session 14's planar
-// MAP-Elites search with the swing foot let through (docs/search.md), seed 2's body 5170, a hop of 30 class
-// steps at 0.5 ms. Its steps are not a run's, which the log must say rather than "too few"; and no
-// orbit is searched (one line). Would fail were the hop's steps counted for a runner.
+// MAP-Elites search with the swing foot let through (docs/search.md), seed 2's body 5170, a skip
+// at 0.5 ms (a hop of 30 class steps before the class skip). Its steps are not a run's, which the
+// log must say rather than "too few"; and no orbit is searched (one line). Would fail were the
+// skip's steps counted for a runner, or a skip called a hop.
 TEST(ChampionCertification, AHalfStepLifeOfAnotherGaitIsRefusedAsThatGait) {
   const Config runner =
       LoadConfig(testing_support::SourcePath("configs/experiments/runner_map_elites_planar_free_swing.yaml"));
-  const Genome hopper =
+  const Genome skipper =
       LoadGenome(testing_support::SourcePath("tests/refine/data/planar_runner_seed2_body5170.json"), runner);
   std::vector<std::string> log;
-  EXPECT_FALSE(CertifyChampion(hopper, runner, &log));
+  EXPECT_FALSE(CertifyChampion(skipper, runner, &log));
   ASSERT_EQ(log.size(), 1u);
-  EXPECT_EQ(log[0], "at half the step: hop, 30 class steps, not a run, not certified");
+  EXPECT_EQ(log[0], "at half the step: skip, 57 class steps, not a run, not certified");
 }
 
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {

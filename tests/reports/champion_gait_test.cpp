@@ -76,7 +76,7 @@ TEST(ChampionGait, AnOrbitOfTheStepGridIsCertifiedAtTheRunsStepOnlyOnThePage) {
   options.render = false;
   BuildReport({run.string()}, (run.parent_path() / "report").string(), options);
   const std::string html = ReadText(run.parent_path() / "report" / "index.html");
-  EXPECT_NE(html.find("at 0.001 s only, an orbit of the step grid: at 0.0005 s, run: "), std::string::npos)
+  EXPECT_NE(html.find("at 0.001 s only, an orbit of the step grid: at 0.0005 s, skip: "), std::string::npos)
       << html.substr(html.find("certified"), 300);
 }
 

@@ -33,6 +33,7 @@ struct Pattern {
   std::array<double, 2> duty = {0.6, 0.6};
   std::array<double, 2> onset = {0.0, 0.5};
   std::array<bool, 2> steps = {true, true};  // false: the foot never touches
+  std::array<double, 2> second_onset = {-1, -1};  // >= 0: the foot lands a second time a stride, here
   double speed = 1.0;                  // (unit: m/s)
   double amplitude = 0.5;              // (unit: rad)
   double slip = 0.0;                   // slip speed of a foot in contact (unit: m/s)
@@ -44,9 +45,11 @@ struct Pattern {
 
 bool InStance(const Pattern& p, int f, double t) {
   if (!p.steps[f]) return false;
-  double phase = std::fmod(t / p.period - p.onset[f], 1.0);
-  if (phase < 0) phase += 1.0;
-  return phase < p.duty[f];
+  const auto from = [&](double onset) {
+    double phase = std::fmod(t / p.period - onset, 1.0);
+    return phase < 0 ? phase + 1.0 : phase;
+  };
+  return from(p.onset[f]) < p.duty[f] || (p.second_onset[f] >= 0 && from(p.second_onset[f]) < p.duty[f]);
 }
 
 StepSnapshot SnapshotAt(const Pattern& p, double t) {
@@ -237,6 +240,29 @@ TEST(GaitClass, OneFootLandingRepeatedlyIsHop) {
   EXPECT_EQ(g.gait, GaitClass::kHop);
   EXPECT_EQ(g.class_steps, g.strides);
   EXPECT_GT(g.strides, 5);  // the reference foot is the one that steps, not the first in the list
+}
+
+TEST(GaitClass, EachFootLandingTwiceInTurnIsSkip) {
+  // L R R L L R R ...: every landing after a flight, the duty factors 0.2. Before the class `skip`
+  // this was `hop` (half the strides one-foot) or, a stride less of them, `run` by the irregular-gait
+  // rule: session 14's certified "runner" skipped so (docs/search.md).
+  Pattern p = Running();
+  p.duty = {0.1, 0.1};
+  p.onset = {0.0, 0.5};
+  p.second_onset = {0.25, 0.75};
+  const GaitSummary g = Summarise(p);
+  EXPECT_EQ(g.gait, GaitClass::kSkip);
+  EXPECT_EQ(g.class_steps, g.strides);
+  EXPECT_GT(g.strides, 10);
+  // A gallop whose lead changes every cycle (L R, flight, R L, flight, ...) has the same footfalls.
+  p.onset = {0.0, 0.1};
+  p.second_onset = {0.6, 0.5};
+  EXPECT_EQ(Summarise(p).gait, GaitClass::kSkip);
+  // The other foot landing once a stride is no skip, however uneven: a run, or a bound.
+  p.second_onset = {-1, -1};
+  EXPECT_EQ(Summarise(p).gait, GaitClass::kBound);
+  p.onset = {0.0, 0.4};
+  EXPECT_EQ(Summarise(p).gait, GaitClass::kRun);
 }
 
 TEST(GaitClass, BigFeetOrLegsThatHardlySwingAreRoll) {
@@ -437,7 +463,8 @@ TEST(GaitClass, NamesRoundTrip) {
     const auto c = static_cast<GaitClass>(i);
     EXPECT_EQ(ParseGaitClass(ToString(c)), c);
   }
-  EXPECT_EQ(ParseGaitClass("skip"), std::nullopt);
+  EXPECT_EQ(ParseGaitClass("skip"), GaitClass::kSkip);
+  EXPECT_EQ(ParseGaitClass("gallop"), std::nullopt);
 }
 
 TEST(GaitDescriptors, TableNamesAreUniqueAndGettersReadTheirField) {
@@ -473,7 +500,7 @@ TEST(GaitDescriptors, JsonRoundTripsEveryDescriptor) {
   EXPECT_EQ(back.strides, g.strides);
   for (const GaitDescriptor& d : GaitDescriptors()) EXPECT_EQ(d.get(back), d.get(g)) << d.name;
   nlohmann::json bad = j;
-  bad["class"] = "skip";
+  bad["class"] = "gallop";
   EXPECT_THROW(GaitSummaryFromJson(bad), nlohmann::json::exception);
 }
 
@@ -525,6 +552,17 @@ TEST(GaitOfBodies, RunnerIsNeitherWalkNorRun) {
   EXPECT_GT(e.gait.flight_fraction, 0.5);  // the "airborne 62%"
   EXPECT_GT(e.steps, 10);                  // Fig. 6 still counts it stepping
   EXPECT_EQ(e.gait.class_steps, 0);        // but no steps of its class are credited to a wheel
+}
+
+TEST(GaitOfBodies, TheSkipperSkips) {
+  // Session 14's certified period-2 gait (docs/search.md), classed run before the class skip: its
+  // feet land L R R L L ..., each landing after a flight.
+  const Config c = LoadConfig(SourcePath("configs/experiments/runner_map_elites_planar_free_swing.yaml"));
+  const Evaluation e = Evaluate(LoadGenome(SourcePath("configs/genomes/skipper_planar.json"), c), c);
+  EXPECT_EQ(e.gait.gait, GaitClass::kSkip) << ToJson(e.gait).dump();
+  EXPECT_EQ(e.gait.class_steps, e.gait.strides);
+  EXPECT_EQ(e.gait.double_support_fraction, 0.0);
+  EXPECT_GT(e.gait.flight_strides, 0.9);
 }
 
 TEST(GaitOfBodies, BallLikeFlyerIsNeitherWalkNorRun) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -113,13 +114,12 @@ double AboutHipAxis(const BodyLayout& layout, Part part) {
          p.mass * a.cross(p.Com() - layout.hip_point[0]).squaredNorm();
 }
 
-TEST(TorsoSpring, InFreeFallTheTorsoAndTheLegsOscillateAtTheTwoBodyFrequency) {
-  // Torso (inertia I_t about its centre, on the axle) against the legs (mass m_L, centre r below the
-  // hip): with no gravity the body's centre of mass stays put, so the hip moves and the legs turn
-  // with the reduced inertia I_L' = I_L,hip - m_L^2 r^2 / (M + m_L). The spring k acts on the
-  // difference of the two angles, and the motion is exactly linear: omega^2 = k (1/I_t + 1/I_L').
-  const double k = 20.0;
-  const WalkerSpec spec = FloatingSpec(k, 0.0);
+/// 1 / I of the torso-against-legs mode in free fall (unit: kg^-1 m^-2): the torso (inertia I_t
+/// about its centre, on the axle) against the legs (mass m_L, centre r below the hip), whose hip
+/// moves so that the body's centre of mass stays put: the legs turn with the reduced inertia
+/// I_L' = I_L,hip - m_L^2 r^2 / (M + m_L). The motion in the difference of the two angles is
+/// exactly linear.
+double FreeModeInverseInertia(const WalkerSpec& spec) {
   const BodyLayout layout = LayOutBody(spec);
   const double i_t = AboutHipAxis(layout, Part::kTorso);
   double i_legs = 0, m_legs = 0;
@@ -132,12 +132,36 @@ TEST(TorsoSpring, InFreeFallTheTorsoAndTheLegsOscillateAtTheTwoBodyFrequency) {
   legs_com /= m_legs;
   const double r2 = layout.hip_axis.cross(legs_com - layout.hip_point[0]).squaredNorm();
   const double reduced = i_legs - m_legs * m_legs * r2 / (spec.torso_mass + m_legs);
-  const double expected = 2 * std::numbers::pi / std::sqrt(k * (1 / i_t + 1 / reduced));
+  return 1 / i_t + 1 / reduced;
+}
 
+TEST(TorsoSpring, InFreeFallTheTorsoAndTheLegsOscillateAtTheTwoBodyFrequency) {
+  // omega^2 = k / I of the mode (FreeModeInverseInertia).
+  const double k = 20.0;
+  const WalkerSpec spec = FloatingSpec(k, 0.0);
+  const double expected = 2 * std::numbers::pi / std::sqrt(k * FreeModeInverseInertia(spec));
   const Flight f = Fly(spec, 0.5, 3.0);
   const double period = MeasuredPeriod(f.from_bisector, spec.time_step);
-  // omega h = 0.07: symplectic Euler's period error is of order (omega h)^2 / 24 = 2e-4.
+  // omega h = 0.037: symplectic Euler's period error is of order (omega h)^2 / 24 = 6e-5.
   EXPECT_NEAR(period / expected, 1.0, 2e-3) << "period " << period << " s, closed form " << expected << " s";
+}
+
+TEST(TorsoSpring, ItsDamperDecaysTheModeAtCOverTwoI) {
+  // The damper c on the same mode: the amplitude decays as exp(-c t / (2 I)). Would fail were the
+  // damper left out, of the wrong sign, or taken on the torso's own spin.
+  WalkerSpec spec = FloatingSpec(20.0, 0.0);
+  spec.torso_damping = 0.05;
+  const Flight f = Fly(spec, 0.5, 3.0);
+  std::vector<std::pair<double, double>> peaks;  // (time, |d|) at each local maximum of |d|
+  for (std::size_t i = 1; i + 1 < f.from_bisector.size(); ++i) {
+    const double a = std::abs(f.from_bisector[i - 1]), b = std::abs(f.from_bisector[i]), c = std::abs(f.from_bisector[i + 1]);
+    if (b > a && b >= c) peaks.emplace_back((i + 1) * spec.time_step, b);
+  }
+  ASSERT_GE(peaks.size(), 10u);
+  const double rate = std::log(peaks.front().second / peaks.back().second) / (peaks.back().first - peaks.front().first);
+  const double expected = spec.torso_damping * FreeModeInverseInertia(spec) / 2;
+  // Peaks are sampled at the step: 1 ms in a 0.17 s period, a few parts in 1e4 of each peak.
+  EXPECT_NEAR(rate / expected, 1.0, 0.02) << "decay " << rate << " s^-1, closed form " << expected << " s^-1";
 }
 
 TEST(TorsoSpring, ItsTorquesAreInternalAndItsEnergyIsCounted) {
@@ -146,16 +170,26 @@ TEST(TorsoSpring, ItsTorquesAreInternalAndItsEnergyIsCounted) {
   double amplitude = 0;
   for (double d : f.from_bisector) amplitude = std::max(amplitude, std::abs(d));
   EXPECT_GT(amplitude, 0.01);  // the spring was worked
-  // Torques of -tau/2 on each leg against tau on the torso sum to zero: any other split turns the
-  // body by the spring's impulse, of the order of the momentum itself. Measured 4.7e-8, where the
-  // same flight without the spring gives 1.5e-8: ODE's own step.
+  // Torques of -tau/2 on each leg against tau on the torso sum to zero: torques that do not (-tau
+  // on each leg, say) turn the body by the spring's impulse, of the order of the momentum itself.
+  // Measured 4.7e-8, where the same flight without the spring gives 1.5e-8: ODE's own step.
   EXPECT_LT(f.momentum_error, 1e-6);
   // The kinetic energy that goes into the spring comes back: symplectic Euler's energy error is
-  // bounded, of order omega h = 0.07 of the oscillation's energy, not a drift (measured 0.0052).
+  // bounded, of order omega h = 0.02 of the oscillation's energy, not a drift (measured 0.0052).
   // An uncounted spring energy would show the whole exchange; a torque of the wrong sign, or the
   // implicit form's damping of 2 pi omega h a period (measured 0.28 with theta = 1), would not
   // return it.
   EXPECT_LT(f.energy_error, 0.05);
+}
+
+TEST(TorsoSpring, LegsScissoringAboutTheTorsoLeaveItAlone) {
+  // The legs split symmetrically about a still torso: their bisector does not move, so the spring
+  // is never worked and the torso does not turn. Would fail were the split's half in
+  // TorsoFromBisector of the wrong sign or size, which these legs' antiphase alone would show.
+  WalkerSpec spec = FloatingSpec(20.0, 0.0);
+  spec.split_rate0 = 2.0;
+  const Flight f = Fly(spec, 0.0, 1.0);
+  for (double d : f.from_bisector) ASSERT_LT(std::abs(d), 1e-9);
 }
 
 TEST(TorsoSpring, AStiffSpringOnALightTorsoStaysStable) {
