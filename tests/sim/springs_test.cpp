@@ -10,21 +10,14 @@
 #include <vector>
 
 #include "sim/ode_support.hpp"
+#include "support/signals.hpp"
 
 namespace pdw {
 namespace {
 
 constexpr double kStep = 0.001;
 
-/// Mean period of a signal from its upward zero crossings (linear interpolation between samples).
-double MeasuredPeriod(const std::vector<double>& x, double dt) {
-  std::vector<double> crossings;
-  for (std::size_t i = 1; i < x.size(); ++i) {
-    if (x[i - 1] < 0 && x[i] >= 0) crossings.push_back((i - 1 + x[i - 1] / (x[i - 1] - x[i])) * dt);
-  }
-  if (crossings.size() < 2) return 0.0;
-  return (crossings.back() - crossings.front()) / (crossings.size() - 1);
-}
+using testing_support::MeasuredPeriod;
 
 struct World {
   OdeWorld world;

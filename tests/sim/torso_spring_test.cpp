@@ -14,6 +14,7 @@
 
 #include "sim/body_layout.hpp"
 #include "sim/ode_walker.hpp"
+#include "support/signals.hpp"
 
 namespace pdw {
 namespace {
@@ -51,15 +52,7 @@ BodyLayout SpinningTorso(const WalkerSpec& spec, double rate) {
   return layout;
 }
 
-/// Mean period of a signal from its upward zero crossings (linear interpolation between samples).
-double MeasuredPeriod(const std::vector<double>& x, double dt) {
-  std::vector<double> crossings;
-  for (std::size_t i = 1; i < x.size(); ++i) {
-    if (x[i - 1] < 0 && x[i] >= 0) crossings.push_back((i - 1 + x[i - 1] / (x[i - 1] - x[i])) * dt);
-  }
-  if (crossings.size() < 2) return 0.0;
-  return (crossings.back() - crossings.front()) / (crossings.size() - 1);
-}
+using testing_support::MeasuredPeriod;
 
 /// The whole body's angular momentum about its centre of mass (unit: kg m^2 s^-1).
 Eigen::Vector3d AngularMomentum(const OdeWalker& ode, const BodyLayout& layout) {

@@ -1,6 +1,6 @@
 # pdw::test_support: the helpers more than one test suite needs (files of a run, starting and
-# signalling programs). Header-only helpers (command.hpp, the inline part of run_files.hpp) need
-# no link; process.hpp, ExpectSameRun and ForgeCheckpoint do.
+# signalling programs, reading sampled signals). Header-only helpers (command.hpp, signals.hpp, the
+# inline part of run_files.hpp) need no link; process.hpp, ExpectSameRun and ForgeCheckpoint do.
 find_package(GTest REQUIRED)
 add_library(pdw_test_support STATIC process.cpp run_files.cpp)
 add_library(pdw::test_support ALIAS pdw_test_support)
