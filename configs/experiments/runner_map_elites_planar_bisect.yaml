@@ -2,10 +2,9 @@
 # the torso, its centre 0.15 m above the hip axis, held at the legs' mean angle by 30 N m/rad
 # (about Table I's strongest hip spring, 0.5 N m/degree) and 0.3 N m s/rad. Session 14's test of
 # the hypothesis that nothing restores the legs' common pitch (docs/search.md, "The swing foot let
-# through, and a bisecting hip spring"). NOTE: nothing is certified: the orbit analysis holds the
-# torso fixed on its axle as a symmetry, which the spring breaks, so pdw refuses certify_top with
-# it (walker_analysis/walker_section.hpp). The session's runs certified (the analysis was not yet
-# guarded), but no body reached a candidate's 20 class steps, so they are the same bodies.
+# through, and a bisecting hip spring"). The certificate is at both time steps, as that config's;
+# the orbit analysis keeps the torso's angle and rate as coordinates (docs/analysis.md, "A torso
+# with a pitch of its own").
 # Experiment config for Makefile.experiments (mode planar-me-bisect; seed and output folder are set
 # there).
 world:
@@ -28,6 +27,10 @@ evolution:
   generations: 1000000
   max_evaluations: 25600
   seed: 1
+  certify_top: 8
+  certify_hall: 8
+  stop_certified: true
+  certify_half_step: true
   map_elites: {descriptor_x: flight_strides, x_min: 0, x_max: 1, x_bins: 10, descriptor_y: double_support_fraction, y_min: 0, y_max: 0.5, y_bins: 10}
 genes:
   r_foot: {min: 0.05, max: 0.1}

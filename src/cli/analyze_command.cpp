@@ -22,7 +22,6 @@
 #include "sim/evaluate.hpp"
 #include "util/atomic_file.hpp"
 #include "walker_analysis/walker_analysis.hpp"
-#include "walker_analysis/walker_section.hpp"
 
 namespace pdw::cli {
 
@@ -163,7 +162,6 @@ void WriteFigures(const std::string& dir, const BodySource& body, const WalkerAn
 /// writes. Bad input throws InputError before any work.
 int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
   const BodySource body = LoadBodySource(o.source, "analyze");
-  ValidateForOrbitAnalysis(body.config, "the gait analysis");
   std::vector<double> slopes;
   if (o.sweep_given) {
     slopes = ParseSweep(o.sweep);

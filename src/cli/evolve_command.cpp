@@ -17,7 +17,6 @@
 #include "evo/evaluator.hpp"
 #include "evo/evolution.hpp"
 #include "refine/champion_certification.hpp"
-#include "walker_analysis/walker_section.hpp"
 
 namespace pdw::cli {
 namespace {
@@ -69,9 +68,6 @@ int RunEvolution(const EvolveArgs& args, EvaluationBackend& backend) {
   if (args.seed_given) config.evolution.seed = args.seed;
   // NOTE: as --seed, the override is part of the run's config.yaml, so --resume needs the same one.
   if (args.budget_given) config.evolution.max_evaluations = args.max_evaluations;
-  // Refused now rather than at the first candidate, minutes into the run.
-  if (config.evolution.certify_top > 0) ValidateForOrbitAnalysis(config, "evolution.certify_top");
-  if (config.evolution.refine_launch) ValidateForOrbitAnalysis(config, "evolution.refine_launch");
   EvolveOptions o;
   o.out_dir = args.out;
   o.resume = args.resume;

@@ -11,7 +11,6 @@
 
 #include "evo/trial_batch.hpp"
 #include "sim/evaluate.hpp"
-#include "walker_analysis/walker_section.hpp"
 #include "walker_analysis/walker_stride_map.hpp"
 
 namespace pdw {
@@ -45,7 +44,6 @@ double LaunchReturnError(const Genome& genome, const Config& config, double hori
 }
 
 RefineOutcome RefineLaunch(const Genome& genome, const Config& config) {
-  ValidateForOrbitAnalysis(config, "evolution.refine_launch");
   RefineOutcome out;
   out.genome = genome;
   std::vector<Gene> genes;

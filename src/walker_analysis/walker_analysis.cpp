@@ -311,7 +311,6 @@ void RegisterWalkerAnalysisTrials() {
 }
 
 WalkerAnalysis AnalyzeWalker(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options) {
-  ValidateForOrbitAnalysis(config, "the gait analysis");
   Validate(options);
   WalkerAnalysis a;
   a.evaluation = Evaluate(genome, config);

@@ -8,23 +8,6 @@
 
 namespace pdw {
 
-void ValidateForOrbitAnalysis(const Config& config, const std::string& use) {
-  const BodyDef& b = config.body;
-  const std::pair<const char*, double> keys[] = {{"body.torso_spring_stiffness", b.torso_spring_stiffness},
-                                                 {"body.torso_spring_damping", b.torso_spring_damping},
-                                                 {"body.torso_height", b.torso_height}};
-  for (const auto& [key, value] : keys) {
-    if (value == 0) continue;
-    char v[32];
-    std::snprintf(v, sizeof v, "%g", value);
-    ThrowConfigError(config, key,
-                     std::string(v) + " makes the torso's pitch a degree of freedom, which the orbit analysis holds "
-                         "fixed as a symmetry of a torso free on its axle; " + use +
-                         " needs body.torso_spring_stiffness, torso_spring_damping and torso_height at 0");
-  }
-}
-
-
 using Eigen::Matrix3d;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
@@ -119,11 +102,15 @@ WalkerSection::WalkerSection(const WalkerSpec& spec, Foot foot, const OdeBodiesS
   // hip axis: rotations about it and velocities in x, z are all that is left of the root's.
   const bool rigid = spec.rigid_legs || spec.point_masses;
   pinned_ = spec.planar && rigid;
+  // A spring or gravity off the axle turns the torso; a damper alone only slows its spin.
+  torso_angle_kept_ = spec.torso_stiffness != 0 || spec.torso_height != 0;
+  torso_rate_kept_ = torso_angle_kept_ || spec.torso_damping != 0;
   for (int i = 0; i < kFullSize; ++i) {
     const bool out_of_plane = i == 0 || i == 2 || i == kLegVy || i == 9 || i == 11;
     const bool slider = i == 4 || i == 5 || i == 13 || i == 14;
     const bool follows_contact = i == 1 || i == kLegVx || i == 8;  // the pitch and the root's velocity
-    if ((spec.planar && out_of_plane) || (rigid && slider) || (pinned_ && follows_contact)) continue;
+    const bool torso_symmetry = (i == kTorsoAngle && !torso_angle_kept_) || (i == kTorsoRate && !torso_rate_kept_);
+    if ((spec.planar && out_of_plane) || (rigid && slider) || (pinned_ && follows_contact) || torso_symmetry) continue;
     kept_.push_back(i);
   }
   fixed_ = ReduceFull(reference);
@@ -151,6 +138,8 @@ Eigen::VectorXd WalkerSection::PushDirection(int full) const {
   if (Other(foot_) == Foot::kLeft) {
     d(IndexOf(10)) = 1.0;  // the left leg stands: its rate up, the right's kept
     d(IndexOf(12)) = -a;
+    // and the torso's spin kept: its rate relative to the left leg goes down by the leg's.
+    if (torso_rate_kept_) d(IndexOf(kTorsoRate)) = (reference_ * hip_.axis).y() > 0 ? -1.0 : 1.0;
   } else {
     d(IndexOf(12)) = a;  // the right leg stands: its rate up through the split's
   }
@@ -206,6 +195,10 @@ Eigen::VectorXd WalkerSection::ReduceFull(const OdeBodiesState& bodies) const {
   }
   x.segment<3>(6) = leg.v / speed_;
   x.segment<3>(9) = leg.w / rate_;
+  const Rigid& torso = b[kTorso];
+  const Vector3d hip_axis = leg.r * hip_.axis;
+  x(kTorsoAngle) = TwistAngle(leg.r.transpose() * torso.r * hip_.rotation.transpose(), hip_.axis);
+  x(kTorsoRate) = (torso.w - leg.w).dot(hip_axis) / rate_;
   return x;
 }
 
@@ -300,8 +293,11 @@ OdeBodiesState WalkerSection::Place(const Eigen::VectorXd& x, double x0, double 
   std::array<Rigid, kPartCount> b;
   Rigid& leg = b[kUpperLeft];
   leg = {Vector3d(x0, y0, 0.0), Exp(x.segment<3>(0)) * reference_, x.segment<3>(6) * speed_, x.segment<3>(9) * rate_};
-  // The torso at the reference's angle and spin about the hip axis (see the header).
-  b[kTorso] = PlaceOnHinge(hip_, leg, torso_angle_, torso_spin_ - leg.w.dot(leg.r * hip_.axis));
+  // The torso at its coordinates, or at the reference's angle and spin about the hip axis where they
+  // are a symmetry (see the header).
+  const double torso_angle = torso_angle_kept_ ? x(kTorsoAngle) : torso_angle_;
+  const double torso_rate = torso_rate_kept_ ? x(kTorsoRate) * rate_ : torso_spin_ - leg.w.dot(leg.r * hip_.axis);
+  b[kTorso] = PlaceOnHinge(hip_, leg, torso_angle, torso_rate);
   b[kUpperRight] = PlaceOnHinge(split_, leg, x(3) - spec_.split0, x(12) * rate_);
   for (int f = 0; f < 2; ++f) {
     const Slider& s = sliders_[f];
@@ -321,7 +317,7 @@ const std::array<std::string, WalkerSection::kFullSize>& WalkerSection::Coordina
   static const std::array<std::string, kFullSize> names = {
       "leg_rot_x", "leg_rot_y", "leg_rot_z", "inter_leg_angle", "left_extension", "right_extension",
       "leg_vx",    "leg_vy",    "leg_vz",    "leg_wx",          "leg_wy",         "leg_wz",
-      "inter_leg_rate", "left_extension_rate", "right_extension_rate"};
+      "inter_leg_rate", "left_extension_rate", "right_extension_rate", "torso_angle", "torso_rate"};
   return names;
 }
 

@@ -10,17 +10,21 @@
 // the two sliders. Dropped, because the dynamics do not depend on them:
 //   - the position along the slope and across it (the incline is an infinite plane);
 //   - the height (fixed by the section: foot A's lowest point touches the incline);
-//   - the torso's angle about the hip axis and its spin about it. NOTE: the torso is a cube centred
-//     on the hip axis on a frictionless hinge: its inertia is isotropic and gravity acts on the axis,
-//     so no torque turns it about the axis: its pitch is a symmetry (a multiplier of 1) and its spin
-//     about the axis is conserved (a second 1, in a Jordan block with the first). Kept in the
-//     coordinates, the pitch drifts with any spin and no gait is a fixed point (measured on the
-//     reference walker: 1e-3 rad a stride). Both are held at the base state's values.
+//   - the torso's angle about the hip axis and its spin about it, when the torso is free on its
+//     axle. NOTE: the paper's torso is a cube centred on the hip axis on a frictionless hinge: its
+//     inertia is isotropic and gravity acts on the axis, so no torque turns it about the axis: its
+//     pitch is a symmetry (a multiplier of 1) and its spin about the axis is conserved (a second 1,
+//     in a Jordan block with the first). Kept in the coordinates, the pitch drifts with any spin and
+//     no gait is a fixed point (measured on the reference walker: 1e-3 rad a stride). Both are held
+//     at the base state's values. A torso with a bisecting hip spring or off its axle
+//     (body.torso_spring_stiffness, torso_height) has a pitch of its own: its hinge angle and rate
+//     are coordinates 15 and 16; a damper alone keeps the pitch a symmetry but not the spin, so
+//     only the rate is kept.
 // Kept: the heading. NOTE: the heading is not a symmetry: gravity pulls down the slope, so a walker
 // turned about the slope's normal is on another path.
 //
 // A constrained body moves in fewer coordinates, and the section keeps only those (size() of the
-// 15, in their order; docs/analysis.md, "Planar bodies"):
+// 17, in their order; docs/analysis.md, "Planar bodies"):
 //   - body.planar: the torso is held in the sagittal plane, so the left upper leg's rotation about
 //     the slope's x and z axes, its sideways speed and its roll and yaw rates are zero in every
 //     state: 9 coordinates are left (pitch, split, extensions, vx, vz, pitch rate, split rate,
@@ -56,26 +60,24 @@
 
 namespace pdw {
 
-/// Refuses `config` (InputError naming the key) when its torso is not free on its axle: a bisecting
-/// hip spring (body.torso_spring_stiffness, torso_spring_damping) or a torso off the axle
-/// (body.torso_height) makes the torso's pitch a degree of freedom of its own, which this section
-/// drops as a symmetry (above). `use` says what needed the analysis, for the message.
-void ValidateForOrbitAnalysis(const Config& config, const std::string& use);
-
-
 /// Builds and reads the section state of one body (its layout fixes the joints' frames).
 class WalkerSection {
  public:
   /// Number of reduced coordinates of an unconstrained body: the left upper leg's orientation 3,
   /// the split and the two leg springs 3, the left upper leg's velocity 3 and angular velocity 3,
-  /// the joints' rates 3. Indices below 15 ("full indices") name these.
-  static constexpr int kFullSize = 15;
+  /// the joints' rates 3, and the torso's hinge angle and rate 2 (kept only for a torso that is
+  /// not free on its axle). Indices below 17 ("full indices") name these.
+  static constexpr int kFullSize = 17;
   /// Full indices of the coordinates a push moves and the step's size is read from.
   static constexpr int kInterLegAngle = 3, kLegVx = 6, kLegVy = 7;
+  /// Full indices of the torso's hinge angle (torso relative to the left upper leg, from the
+  /// layout's zero) and its rate.
+  static constexpr int kTorsoAngle = 15, kTorsoRate = 16;
 
   /// `foot` is the foot whose touchdown is the section. `reference` is a state whose left upper
   /// leg's orientation the orientation coordinates are measured from (the first crossing's, so they
-  /// stay small) and whose torso angle and spin about the hip axis every lifted state gets.
+  /// stay small) and whose torso angle and spin about the hip axis every lifted state gets when
+  /// they are not coordinates.
   WalkerSection(const WalkerSpec& spec, Foot foot, const OdeBodiesState& reference);
 
   /// The kept reduced coordinates of `bodies` (size(); any state; its joints may be violated by
@@ -98,12 +100,13 @@ class WalkerSection {
   /// lower leg's material there (unit: m s^-1; zero for a foot that rolls or stands).
   void FootPoint(const OdeBodiesState& bodies, Foot foot, Eigen::Vector3d* point, Eigen::Vector3d* velocity) const;
 
-  /// The names of all 15 coordinates, by full index ("leg_rot_x", ..., "right_extension_rate").
+  /// The names of all 17 coordinates, by full index ("leg_rot_x", ..., "torso_rate").
   /// Coordinate 3 is the inter-leg angle (left leg forward positive, as Simulation::InterLegAngle),
   /// 4 and 5 the leg springs' extensions (as OdeWalker::LegExtension).
   static const std::array<std::string, kFullSize>& CoordinateNames();
 
-  /// Number of coordinates this body's section keeps: 15, 9 (planar) or 3 (planar, rigid legs: pinned()).
+  /// Number of coordinates this body's section keeps: 15, 9 (planar) or 3 (planar, rigid legs:
+  /// pinned()), plus the torso's 2 (or its rate alone) for a torso not free on its axle.
   int size() const { return static_cast<int>(kept_.size()); }
   /// True for the pinned section of a planar rigid-legged body (see the header): the legs' pitch and
   /// the root's velocity are not coordinates but follow from the stance foot's contact.
@@ -143,20 +146,21 @@ class WalkerSection {
     Eigen::Vector3d centre;       // in the body frame, from the centre of mass
   };
 
-  /// All 15 coordinates of `bodies`.
+  /// All 17 coordinates of `bodies`.
   Eigen::VectorXd ReduceFull(const OdeBodiesState& bodies) const;
-  /// The bodies of all 15 coordinates `x`, the root's centre of mass at (x0, y0, 0) (not yet onto the section).
+  /// The bodies of all 17 coordinates `x`, the root's centre of mass at (x0, y0, 0) (not yet onto the section).
   OdeBodiesState Place(const Eigen::VectorXd& x, double x0, double y0) const;
 
   WalkerSpec spec_;
   Foot foot_;
   std::vector<int> kept_;         // full indices kept (see the header)
-  Eigen::VectorXd fixed_;         // all 15 of the reference state: the values of those left out
+  Eigen::VectorXd fixed_;         // all 17 of the reference state: the values of those left out
   bool pinned_ = false;           // the pinned section (see the header)
   double stance_depth_ = 0;       // pinned: foot B's height minus foot A's in the reference state (m)
   Eigen::Matrix3d reference_;     // the left upper leg's orientation the rotation vector is from
   double torso_angle_ = 0;        // the torso's angle about the hip axis from layout (rad)
   double torso_spin_ = 0;         // the torso's angular velocity about the hip axis (rad s^-1)
+  bool torso_angle_kept_ = false, torso_rate_kept_ = false;  // see the header
   double length_ = 1, speed_ = 1, rate_ = 1;  // l, sqrt(g l), sqrt(g / l)
   Hinge hip_;                     // upper left -> torso
   Hinge split_;                   // upper left -> upper right

@@ -101,11 +101,14 @@ TEST(WalkerSection, APlanarRigidLeggedBodyHasAPinnedSectionOfThree) {
   EXPECT_EQ(s.PushDirection(WalkerSection::kLegVy).size(), 0);
 }
 
-TEST(WalkerSection, TheReferenceWalkerKeepsAllFifteen) {
+TEST(WalkerSection, TheReferenceWalkerKeepsAllButTheTorsosSymmetry) {
   const auto map =
       WalkerStrideMap::FromLife(testing_support::ReferenceSpec(), testing_support::ReferenceConfig().simulation, 1);
   ASSERT_TRUE(map);
-  EXPECT_EQ(map->section().size(), WalkerSection::kFullSize);
+  // Its torso is free on its axle: the torso's hinge angle and rate are the two left out.
+  EXPECT_EQ(map->section().size(), WalkerSection::kFullSize - 2);
+  EXPECT_EQ(map->section().IndexOf(WalkerSection::kTorsoAngle), -1);
+  EXPECT_EQ(map->section().IndexOf(WalkerSection::kTorsoRate), -1);
   EXPECT_EQ(map->section().IndexOf(WalkerSection::kInterLegAngle), WalkerSection::kInterLegAngle);
 }
 
@@ -124,6 +127,40 @@ TEST(ValidationModels, TheCompassGaitHasAPeriodOneGaitAtThreeDegrees) {
   EXPECT_EQ(a.evaluation.gait.gait, GaitClass::kWalk);
   // NOTE: not held: its multipliers (docs/validation.md, "pdw analyze": they change with the
   // difference step; the map is noisy at 1e-5).
+}
+
+TEST(ValidationModels, ACompassWithItsTorsoOnTheLegsBisectorWalksTheCompassGait) {
+  // The compass's hip mass is its torso, a point on the axle; a bisecting hip spring (1 N m/rad,
+  // critically damped on its 1e-6 kg m^2: 2 sqrt(k I) = 2e-3 N m s/rad) holds it at the legs' mean
+  // angle. It has no inertia to speak of, so the legs walk Goswami et al.'s gait, and the torso
+  // rides on the bisector: the section's torso coordinates are half the split's. Its own mode
+  // decays at c / (2 I) = 1000 s^-1, gone within a step: multipliers near 0.
+  Model m = LoadModel("compass_gait", 6);
+  m.config.body.torso_spring_stiffness = 1;
+  m.config.body.torso_spring_damping = 2e-3;
+  const WalkerAnalysis a = AnalyzeWalker(m.genome, m.config, ValidationOptions());
+  ASSERT_TRUE(a.fixed_point.converged) << a.verdict;
+  EXPECT_EQ(a.fixed_point.period, 1);
+  const auto names = a.coordinates;
+  ASSERT_EQ(names, (std::vector<std::string>{"inter_leg_angle", "leg_wy", "inter_leg_rate", "torso_angle", "torso_rate"}));
+  const Eigen::VectorXd& x = a.fixed_point.state;
+  // As the free compass above (measured 0.54272, the free compass's 0.54273).
+  EXPECT_NEAR(std::abs(x(0)), 0.2187 + 0.3234, 5e-3);
+  // The torso's hinge angle is measured from the launch, at which the split was split0; measured
+  // -0.53317 against -0.53318, and 0.049470 against 0.049455.
+  const double split0 = SpecFor(m.genome, m.config).split0;
+  EXPECT_NEAR(x(3), 0.5 * (x(0) - split0), 1e-4);
+  EXPECT_NEAR(x(4), 0.5 * x(2), 1e-4);
+  // The legs' multipliers are the compass's (not held, as above); the torso's are far inside.
+  ASSERT_EQ(a.floquet.multipliers.size(), 5u);
+  EXPECT_TRUE(a.floquet.stable);
+  EXPECT_LT(a.floquet.max_abs, 1.0);
+  std::vector<double> sizes;
+  for (const auto& mu : a.floquet.multipliers) sizes.push_back(std::abs(mu));
+  std::sort(sizes.begin(), sizes.end());
+  EXPECT_LT(sizes[1], 1e-3);  // measured 1.4e-11 and 5.8e-8
+  EXPECT_GT(sizes[2], 1e-2);  // the compass's smallest, 0.02
+  EXPECT_EQ(a.evaluation.gait.gait, GaitClass::kWalk);
 }
 
 TEST(ValidationModels, TheSimplestWalkerHasAPeriodOneGait) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "sim/body_layout.hpp"
 #include "sim/ode_walker.hpp"
 #include "sim/simulation.hpp"
 #include "sim/sim_fixtures.hpp"
@@ -103,6 +104,72 @@ TEST(WalkerSection, ALiftedPerturbationIsAMotionTheJointsAllow) {
   EXPECT_LT(MaxDifference(relifted, after, false), 2e-5);
   // The lifted section state also put foot A exactly on the incline.
   EXPECT_NEAR(section.FootHeight(state.bodies, Foot::kLeft), WalkerSection::kLiftClearance, 1e-15);
+}
+
+// The reference walker with a bisecting hip spring and its torso's centre above the axle: the torso
+// has a pitch of its own.
+WalkerSpec SprungTorsoSpec() {
+  WalkerSpec spec = ReferenceSpec();
+  spec.torso_stiffness = 20;
+  spec.torso_damping = 0.2;
+  spec.torso_height = 0.1;
+  return spec;
+}
+
+TEST(WalkerSection, ATorsoOnASpringHasItsAngleAndRateAsCoordinates) {
+  const WalkerSpec spec = SprungTorsoSpec();
+  Simulation sim(spec, ReferenceConfig().simulation);
+  const OdeBodiesState launch = sim.bodies();
+  for (int i = 0; i < 1234; ++i) ASSERT_TRUE(sim.Step());
+  const OdeBodiesState bodies = sim.bodies();
+  // The section's reference is the launch, as the analysis's is the first touchdown.
+  const WalkerSection section(spec, Foot::kLeft, launch);
+  ASSERT_EQ(section.size(), WalkerSection::kFullSize);
+  const int angle = section.IndexOf(WalkerSection::kTorsoAngle), rate = section.IndexOf(WalkerSection::kTorsoRate);
+  ASSERT_EQ(section.Names()[angle], "torso_angle");
+  ASSERT_EQ(section.Names()[rate], "torso_rate");
+  // The round trip of the free torso's test, now with the torso's own state. (The torso has turned
+  // only 1.3e-5 rad on its hinge since the launch here; the old section's torso, lifted at the
+  // launch's angle, fails the identity of Reduce, and the turn below.)
+  const Eigen::VectorXd x = section.Reduce(bodies);
+  const auto& leg = bodies.bodies[static_cast<int>(Part::kUpperLeft)];
+  OdeBodiesState lifted = section.Lift(x, leg.position[0], leg.position[1]);
+  const double dz = section.FootHeight(bodies, Foot::kLeft);
+  for (auto& b : lifted.bodies) b.position[2] += dz - WalkerSection::kLiftClearance;
+  EXPECT_LT(MaxDifference(lifted, bodies, false), 2e-6);
+  EXPECT_LT(MaxDifference(lifted, bodies, true), 5e-4);
+  EXPECT_LT((section.Reduce(lifted) - x).cwiseAbs().maxCoeff(), 1e-12);
+
+  // The coordinates are what the spring acts on: turning the torso by d on its hinge, the legs
+  // kept, turns it by d from the legs' bisector as OdeWalker measures it, and likewise its rate.
+  const BodyLayout layout = LayOutBody(spec);
+  OdeWalker ode(layout, spec);
+  ode.RestoreBodies(lifted);
+  const double from0 = ode.TorsoFromBisector(), rate0 = ode.TorsoFromBisectorRate();
+  Eigen::VectorXd turned = x;
+  turned(angle) += 0.01;
+  turned(rate) += 0.02;
+  ode.RestoreBodies(section.Lift(turned, 0, 0));
+  const double unit_rate = std::sqrt(spec.gravity / spec.LegLength());
+  EXPECT_NEAR(std::abs(ode.TorsoFromBisector() - from0), 0.01, 1e-9);
+  EXPECT_NEAR(std::abs(ode.TorsoFromBisectorRate() - rate0), 0.02 * unit_rate, 1e-9);
+  // and leaves every other coordinate where it was.
+  Eigen::VectorXd back = section.Reduce(section.Lift(turned, 0, 0)) - x;
+  back(angle) -= 0.01;
+  back(rate) -= 0.02;
+  EXPECT_LT(back.cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(WalkerSection, ATorsoWithADamperAloneKeepsItsPitchAsASymmetry) {
+  // No torque depends on the pitch of a torso on its axle with only a damper, so a coordinate for
+  // it would give the stride map a multiplier of exactly 1; its rate is damped and is kept.
+  WalkerSpec spec = ReferenceSpec();
+  spec.torso_damping = 0.2;
+  Simulation sim(spec, ReferenceConfig().simulation);
+  const WalkerSection section(spec, Foot::kLeft, sim.bodies());
+  EXPECT_EQ(section.size(), WalkerSection::kFullSize - 1);
+  EXPECT_EQ(section.IndexOf(WalkerSection::kTorsoAngle), -1);
+  EXPECT_GE(section.IndexOf(WalkerSection::kTorsoRate), 0);
 }
 
 }  // namespace

@@ -304,7 +304,7 @@ TEST(PushPhase, PhaseZeroIsThePushAtTheSectionAndLaterPhasesAreMeasured) {
   back.tolerance = o.return_tolerance;
   const WalkerStrideMap& map = ReferenceMap();
   const BisectionResult before = LargestReturningPerturbation(
-      map.AsStrideMap(), at0.fixed_point.orbit, CoordinateDirection(WalkerSection::kFullSize, WalkerSection::kLegVx),
+      map.AsStrideMap(), at0.fixed_point.orbit, map.section().PushDirection(WalkerSection::kLegVx),
       o.push_max, o.push_resolution, back);
   EXPECT_EQ(at0.robustness->push_forward.largest, before.largest);
   EXPECT_EQ(at0.robustness->push_forward.smallest_failing, before.smallest_failing);
