@@ -20,7 +20,7 @@ enum class DeathReason {
   kTorsoContact,    ///< the hip (torso box) touched the slope
   kUpperLegContact, ///< an upper leg touched the slope
   kArmContact,      ///< an arm touched the slope
-  kLegAboveTorso,   ///< a leg's lowest point rose above the torso
+  kLegAboveTorso,   ///< a leg's lowest point rose above the hip (the torso's centre, unless body.torso_height moves it)
   kStalled,         ///< at rest for simulation.stall_time (a statically stable body)
   kNonFinite,       ///< the state turned NaN or infinite: a numerical failure, never a walk
   kExploded,        ///< a body exceeded simulation.speed_limit: a numerical failure, never a walk

@@ -58,7 +58,7 @@ void GaitRecorder::Add(const StepSnapshot& s) {
   if (!started_) {
     started_ = true;
     t0_ = t_ = s.time;
-    x0_ = x_ = s.torso.position.x();
+    x0_ = x_ = s.hip.x();
     // A foot that starts on the incline has not touched down: its first stride opens at its first
     // touchdown, as the Fig. 6 counter's foot A does.
     for (int f = 0; f < 2; ++f) was_down_[f] = s.feet[f].down;
@@ -67,7 +67,7 @@ void GaitRecorder::Add(const StepSnapshot& s) {
   assert(s.time >= t_);
   const double dt = s.time - t_;
   t_ = s.time;
-  x_ = s.torso.position.x();
+  x_ = s.hip.x();
 
   const std::array<bool, 2> touching = {s.feet[0].in_contact, s.feet[1].in_contact};
   const bool flight = !touching[0] && !touching[1];
@@ -92,7 +92,7 @@ void GaitRecorder::Add(const StepSnapshot& s) {
   if (both) double_time_ += dt;
   angle_integral_ += s.inter_leg_angle * dt;
   angle_sq_integral_ += s.inter_leg_angle * s.inter_leg_angle * dt;
-  const double springs = s.leg_spring_energy + s.hip_spring_energy;
+  const double springs = s.leg_spring_energy + s.hip_spring_energy + s.torso_spring_energy;
   spring_integral_ += springs * dt;
   kinetic_integral_ += s.energy.kinetic * dt;
 

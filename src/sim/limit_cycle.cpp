@@ -20,7 +20,7 @@ SectionState SectionOf(const StepSnapshot& s, double l, double gravity) {
   const double g = std::max(gravity, 1e-9);
   const double rate = std::sqrt(g / l);
   const Eigen::Vector3d lateral = s.torso.rotation * Eigen::Vector3d::UnitY();
-  return {s.torso.position.z() / l, s.torso_velocity.x() / std::sqrt(g * l), s.inter_leg_angle,
+  return {s.hip.z() / l, s.hip_velocity.x() / std::sqrt(g * l), s.inter_leg_angle,
           s.inter_leg_rate / rate, std::asin(std::clamp(lateral.z(), -1.0, 1.0)),
           s.torso_angular_velocity.x() / rate};
 }

@@ -6,7 +6,7 @@
 namespace pdw {
 
 MetricsAccumulator::MetricsAccumulator(const StepSnapshot& start)
-    : torso_x0_(start.torso.position.x()),
+    : hip_x0_(start.hip.x()),
       initial_energy_(start.energy.Total()),
       last_energy_(start.energy.Total()) {}
 
@@ -16,7 +16,7 @@ void MetricsAccumulator::Add(const StepSnapshot& s, double dt) {
   last_energy_ = e;
   if (s.airborne) flight_time_ += dt;
   // The hip's height above the lower foot: the paper's avg_hip.
-  hip_integral_ += dt * (s.torso.position.z() - std::min(s.feet[0].height, s.feet[1].height));
+  hip_integral_ += dt * (s.hip.z() - std::min(s.feet[0].height, s.feet[1].height));
   // Roll: tilt of the torso's lateral axis out of the slope's plane (pitch about y leaves it alone).
   const Eigen::Vector3d lateral = s.torso.rotation * Eigen::Vector3d::UnitY();
   roll_integral_ += dt * std::asin(std::clamp(std::abs(lateral.z()), 0.0, 1.0));
@@ -24,7 +24,7 @@ void MetricsAccumulator::Add(const StepSnapshot& s, double dt) {
 
 void MetricsAccumulator::Fill(Evaluation& r, const StepSnapshot& last, double time, double leg_length,
                               double gravity) const {
-  r.distance = last.torso.position.x() - torso_x0_;
+  r.distance = last.hip.x() - hip_x0_;
   r.lifetime = time;
   r.avg_hip = time > 0 ? hip_integral_ / time : 0.0;
   r.avg_roll = time > 0 ? roll_integral_ / time : 0.0;

@@ -22,7 +22,7 @@ class MetricsAccumulator {
   void Fill(Evaluation& e, const StepSnapshot& last, double time, double leg_length, double gravity) const;
 
  private:
-  double torso_x0_ = 0.0;        // torso position along the slope at birth (unit: m)
+  double hip_x0_ = 0.0;          // the hip's position along the slope at birth (unit: m)
   double hip_integral_ = 0.0;    // of the hip's height above the lower foot (unit: m s)
   double roll_integral_ = 0.0;   // of |roll| (unit: rad s)
   double flight_time_ = 0.0;     // (unit: s)

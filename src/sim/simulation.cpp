@@ -95,6 +95,14 @@ void Simulation::ReadSnapshot(bool airborne) {
   s.torso = o.pose(Part::kTorso);
   s.torso_velocity = o.linear_velocity(Part::kTorso);
   s.torso_angular_velocity = o.angular_velocity(Part::kTorso);
+  if (spec_.torso_height == 0) {
+    s.hip = s.torso.position;  // the same bits as before the option
+    s.hip_velocity = s.torso_velocity;
+  } else {
+    const Eigen::Vector3d up = s.torso.rotation * Eigen::Vector3d(0, 0, spec_.torso_height);  // hip to centre
+    s.hip = s.torso.position - up;
+    s.hip_velocity = s.torso_velocity - s.torso_angular_velocity.cross(up);
+  }
   for (int f = 0; f < 2; ++f) {
     const Foot foot = static_cast<Foot>(f);
     FootSnapshot& out = s.feet[f];
@@ -113,6 +121,8 @@ void Simulation::ReadSnapshot(bool airborne) {
   s.leg_spring_energy = o.LegSpringEnergy();
   const double dtheta = s.inter_leg_angle - spec_.hip_rest;
   s.hip_spring_energy = 0.5 * spec_.hip_stiffness * dtheta * dtheta;
+  const double dtorso = spec_.torso_stiffness > 0 ? o.TorsoFromBisector() : 0.0;
+  s.torso_spring_energy = 0.5 * spec_.torso_stiffness * dtorso * dtorso;
 }
 
 void Simulation::Sense(double h) {
@@ -127,7 +137,7 @@ void Simulation::Sense(double h) {
   }
   state_.gait.Add(s);  // every completed step, the last one (where a fall rule fires below) included
 
-  if (std::max(s.feet[0].height, s.feet[1].height) > s.torso.position.z()) {
+  if (std::max(s.feet[0].height, s.feet[1].height) > s.hip.z()) {
     Die(DeathReason::kLegAboveTorso);
     return;
   }

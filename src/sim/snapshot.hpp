@@ -37,6 +37,11 @@ struct StepSnapshot {
   Pose torso;
   Eigen::Vector3d torso_velocity = Eigen::Vector3d::Zero();          ///< (unit: m s^-1)
   Eigen::Vector3d torso_angular_velocity = Eigen::Vector3d::Zero();  ///< (unit: rad s^-1)
+  /// The hip axis's midpoint, where the torso hangs and the legs turn (unit: m), and its velocity
+  /// (unit: m s^-1): the torso's centre of mass unless body.torso_height moves it off the axle.
+  /// The walker's position for the metrics, the gait and the leg-above-torso rule.
+  Eigen::Vector3d hip = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hip_velocity = Eigen::Vector3d::Zero();
   std::array<FootSnapshot, 2> feet;    ///< indexed by Foot
   double inter_leg_angle = 0;          ///< left leg forward positive (unit: rad)
   double inter_leg_rate = 0;           ///< (unit: rad s^-1)
@@ -45,6 +50,7 @@ struct StepSnapshot {
   EnergyTerms energy;
   double leg_spring_energy = 0;        ///< both leg springs (unit: J), part of energy.elastic
   double hip_spring_energy = 0;        ///< (unit: J), part of energy.elastic
+  double torso_spring_energy = 0;      ///< the bisecting hip spring's (unit: J), part of energy.elastic
   int steps = 0;                       ///< Fig. 6 double steps so far
   std::vector<SimEvent> events;        ///< what happened during the step
 };

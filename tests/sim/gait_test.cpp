@@ -55,7 +55,7 @@ bool InStance(const Pattern& p, int f, double t) {
 StepSnapshot SnapshotAt(const Pattern& p, double t) {
   StepSnapshot s;
   s.time = t;
-  s.torso.position = Eigen::Vector3d(p.speed * t, 0, 0.8);
+  s.hip = Eigen::Vector3d(p.speed * t, 0, 0.8);
   s.torso.rotation = Eigen::Quaterniond::Identity();
   for (int f = 0; f < 2; ++f) {
     FootSnapshot& foot = s.feet[f];
@@ -141,7 +141,7 @@ TEST(GaitDescriptors, StepLengthFrequencyAndVariationFollowTheStrides) {
     for (double u = 0; u < T - 1e-9; u += kDt) {
       StepSnapshot s = SnapshotAt(one, u);
       s.time = t + u;
-      s.torso.position.x() = s.time;
+      s.hip.x() = s.time;
       for (auto& foot : s.feet) foot.point.x() = s.time;
       r.Add(s);
     }
@@ -210,7 +210,7 @@ TEST(GaitClass, AGaitWithFlightInOnlySomeStridesIsNotACleanRun) {
     for (double u = 0; u < 1.0 - 1e-9; u += kDt) {
       StepSnapshot s = SnapshotAt(one, u);
       s.time = t + u;
-      s.torso.position.x() = s.time;
+      s.hip.x() = s.time;
       for (auto& foot : s.feet) foot.point.x() = s.time;
       r.Add(s);
     }

@@ -76,9 +76,9 @@ TEST(Metrics, FroudeNumberUsesTheLegDownToTheBottomOfTheFoot) {
   EXPECT_NEAR(e.froude, v * v / (c.world.gravity * l), 1e-12 * e.froude);
 }
 
-StepSnapshot Snap(double torso_z, double left_h, double right_h) {
+StepSnapshot Snap(double hip_z, double left_h, double right_h) {
   StepSnapshot s;
-  s.torso.position = Eigen::Vector3d(0, 0, torso_z);
+  s.hip = Eigen::Vector3d(0, 0, hip_z);
   s.torso.rotation = Eigen::Quaterniond::Identity();
   s.feet[0].height = left_h;
   s.feet[1].height = right_h;

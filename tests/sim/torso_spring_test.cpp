@@ -14,6 +14,8 @@
 
 #include "sim/body_layout.hpp"
 #include "sim/ode_walker.hpp"
+#include "sim/sim_fixtures.hpp"
+#include "sim/simulation.hpp"
 #include "support/signals.hpp"
 
 namespace pdw {
@@ -212,6 +214,40 @@ TEST(TorsoSpring, TheTorsoHeightLiftsTheTorsosCentreAlongTheTorso) {
   const BodyLayout c = LayOutBody(point);
   EXPECT_NEAR((c.part(Part::kTorso).Com() - c.hip_point[0]).z(), (b.part(Part::kTorso).Com() - b.hip_point[0]).z(),
               1e-12);
+}
+
+TEST(TorsoSpring, TheWalkersPositionIsItsHipNotItsRaisedTorso) {
+  // The snapshot's hip, which the distance, the hip height, the gait's speed and the leg-above-torso
+  // rule read, is where the legs turn: the midpoint of the two upper legs' hip points, each found
+  // from its own leg's pose. The torso's centre, 0.15 m above, would be off by that.
+  WalkerSpec spec = testing_support::ReferenceSpec();
+  spec.torso_stiffness = 30;
+  spec.torso_height = 0.15;
+  const BodyLayout layout = LayOutBody(spec);
+  Simulation sim(spec, testing_support::ReferenceConfig().simulation);
+  for (int i = 0; i < 700 && sim.alive(); ++i) sim.Step();
+  ASSERT_GT(sim.time(), 0.5);
+  Eigen::Vector3d hip = Eigen::Vector3d::Zero(), velocity = Eigen::Vector3d::Zero();
+  const OdeBodiesState bodies = sim.bodies();
+  for (int f = 0; f < 2; ++f) {
+    const Part leg = f == 0 ? Part::kUpperLeft : Part::kUpperRight;
+    const PartLayout& at_launch = layout.part(leg);
+    const Eigen::Vector3d local = at_launch.frame.transpose() * (layout.hip_point[f] - at_launch.Com());
+    const auto& b = bodies.bodies[static_cast<int>(leg)];
+    const Eigen::Quaterniond q(b.quaternion[0], b.quaternion[1], b.quaternion[2], b.quaternion[3]);
+    const Eigen::Vector3d arm = q.normalized() * local;
+    hip += 0.5 * (Eigen::Vector3d(b.position.data()) + arm);
+    velocity += 0.5 * (Eigen::Vector3d(b.linear_velocity.data()) + Eigen::Vector3d(b.angular_velocity.data()).cross(arm));
+  }
+  // ODE's joint drift: micrometres, and the velocity its error correction adds.
+  EXPECT_LT((sim.snapshot().hip - hip).norm(), 1e-5);
+  EXPECT_LT((sim.snapshot().hip_velocity - velocity).norm(), 1e-3);
+  EXPECT_GT((sim.snapshot().torso.position - hip).norm(), 0.14);
+  // The bisecting spring's energy is the snapshot's too (spring_energy_share reads it), and a part
+  // of the elastic energy beside the leg and hip springs' (the rest is the contacts').
+  const StepSnapshot& s = sim.snapshot();
+  EXPECT_GT(s.torso_spring_energy, 1e-6);
+  EXPECT_LE(s.leg_spring_energy + s.hip_spring_energy + s.torso_spring_energy, s.energy.elastic + 1e-12);
 }
 
 }  // namespace
