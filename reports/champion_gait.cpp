@@ -177,9 +177,12 @@ ChampionGait AnalyzeChampion(const ChampionBody& body, int threads) {
   AnalysisFigureData& d = g.figures;
   d.title = body.title;
   d.multipliers = a.floquet.multipliers;
-  // Coordinate 3 of the section is inter_leg_angle (WalkerSection's names), as pdw analyze plots it.
-  for (const Eigen::VectorXd& x : a.crossings) d.returns.push_back(x(3));
-  if (a.fixed_point.converged) d.fixed_value = a.fixed_point.state(3);
+  // The inter-leg angle, wherever the body's section keeps it, as pdw analyze plots it.
+  const int k = a.stride_variable;
+  if (k >= 0) {
+    for (const Eigen::VectorXd& x : a.crossings) d.returns.push_back(x(k));
+    if (a.fixed_point.converged) d.fixed_value = a.fixed_point.state(k);
+  }
   // The life once more with the recorder: AnalyzeWalker takes no observer, and the same genome and
   // config give the same life bit for bit.
   LifeRecorder life;

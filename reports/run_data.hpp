@@ -27,7 +27,7 @@ struct IndividualRow {
   int generation = 0;          ///< 0-based
   std::int64_t id = 0;         ///< the individual's id within the run
   int steps = 0;               ///< S, double steps (Fig. 6)
-  double distance = 0;         ///< torso travel down the slope (unit: m)
+  double distance = 0;         ///< the hip's travel down the slope (unit: m)
   double fitness = 0;          ///< eq. 1 (walking) or eq. 1 x eq. 2 (running)
   int death = 0;               ///< index into kDeathReasons
   bool reused = false;         ///< a survivor whose result was carried over, not re-simulated

@@ -3,7 +3,7 @@
 // and falls, a local optimiser over its launch genes (r_ini, p_ini, theta_ini, v_ini, omega_ini:
 // those the config evolves) looks for the launch that lands it on its own cycle: it minimises the
 // return error of the body's stride map over its first strides, in the gait analysis's section
-// (walker_analysis/walker_section.hpp: 15 reduced coordinates at foot A's touchdowns). The refined
+// (walker_analysis/walker_section.hpp: up to 17 reduced coordinates at foot A's touchdowns). The refined
 // launch is written back into the genome, so the result is an ordinary genome that `pdw simulate`
 // reproduces. Why a local optimiser: a passive gait lives in a thin basin, which researchers find by
 // solving for the stride map's fixed point (McGeer, Garcia), not by random launches.

@@ -51,7 +51,7 @@ struct EnergyBudget {
 
 struct Evaluation {
   int steps = 0;             ///< S: Fig. 6 double steps
-  double distance = 0;       ///< d: torso travel along the slope (unit: m; negative is uphill)
+  double distance = 0;       ///< d: the hip's travel along the slope (unit: m; negative is uphill)
   double lifetime = 0;       ///< t (unit: s)
   double avg_hip = 0;        ///< mean height of the hip above the lower foot (unit: m)
   double avg_roll = 0;       ///< mean |roll| of the torso (unit: rad)

@@ -115,7 +115,7 @@ struct GaitSummary {
   double swing_ratio = 0;
   double leg_compression_max = 0;   ///< largest compression of either leg spring (unit: m, >= 0)
   double spring_energy_share = 0;   ///< mean spring energy (legs, hip, bisecting hip spring) / mean (kinetic + spring) energy, in [0, 1]
-  /// Torso travel along the slope over the recorded life (unit: m). Not in the JSON: it is the
+  /// The hip's travel along the slope over the recorded life (unit: m). Not in the JSON: it is the
   /// Evaluation's `distance` already.
   double distance = 0;
 };

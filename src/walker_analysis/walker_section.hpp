@@ -24,10 +24,11 @@
 // turned about the slope's normal is on another path.
 //
 // A constrained body moves in fewer coordinates, and the section keeps only those (size() of the
-// 17, in their order; docs/analysis.md, "Planar bodies"):
+// 17, in their order; docs/analysis.md, "Planar bodies"; a torso with a pitch of its own adds its
+// 2 to each):
 //   - body.planar: the torso is held in the sagittal plane, so the left upper leg's rotation about
 //     the slope's x and z axes, its sideways speed and its roll and yaw rates are zero in every
-//     state: 9 coordinates are left (pitch, split, extensions, vx, vz, pitch rate, split rate,
+//     state: 10 coordinates are left (pitch, split, extensions, vx, vz, pitch rate, split rate,
 //     extension rates);
 //   - planar with rigid legs (body.point_masses or rigid_legs: the compass gait, the simplest
 //     walker): a *pinned* section of 3: the split, the left leg's pitch rate and the split's rate.
@@ -89,7 +90,7 @@ class WalkerSection {
   /// always on the same side (see Lift).
   static constexpr double kLiftClearance = Simulation::kAlignedTouchHeight;
 
-  /// The bodies of reduced state `kept` (size() kept coordinates), with the torso's centre of mass at `x0`, `y0` along and across
+  /// The bodies of reduced state `kept` (size() kept coordinates), with the left upper leg's centre of mass at `x0`, `y0` along and across
   /// the slope and the whole body lowered or raised until foot A's lowest point is kLiftClearance
   /// above the incline.
   OdeBodiesState Lift(const Eigen::VectorXd& kept, double x0, double y0) const;
@@ -105,7 +106,7 @@ class WalkerSection {
   /// 4 and 5 the leg springs' extensions (as OdeWalker::LegExtension).
   static const std::array<std::string, kFullSize>& CoordinateNames();
 
-  /// Number of coordinates this body's section keeps: 15, 9 (planar) or 3 (planar, rigid legs:
+  /// Number of coordinates this body's section keeps: 15, 10 (planar) or 3 (planar, rigid legs:
   /// pinned()), plus the torso's 2 (or its rate alone) for a torso not free on its axle.
   int size() const { return static_cast<int>(kept_.size()); }
   /// True for the pinned section of a planar rigid-legged body (see the header): the legs' pitch and

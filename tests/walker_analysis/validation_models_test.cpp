@@ -112,6 +112,32 @@ TEST(WalkerSection, TheReferenceWalkerKeepsAllButTheTorsosSymmetry) {
   EXPECT_EQ(map->section().IndexOf(WalkerSection::kInterLegAngle), WalkerSection::kInterLegAngle);
 }
 
+TEST(WalkerSection, APushOnAPinnedSectionKeepsTheSprungTorsosSpin) {
+  // The compass with its torso on a bisecting spring (as below): a push at the section turns the
+  // stance leg faster; the torso, whose rate is a coordinate relative to the left leg, keeps its
+  // own spin whichever leg stands.
+  Model m = LoadModel("compass_gait", 6);
+  m.config.body.torso_spring_stiffness = 1;
+  m.config.body.torso_spring_damping = 2e-3;
+  const WalkerSpec spec = SpecFor(m.genome, m.config);
+  const auto map = WalkerStrideMap::FromLife(spec, m.config.simulation, -2);
+  ASSERT_TRUE(map);
+  const OdeBodiesState reference = map->section().Lift(map->base_state(), 0.0, 0.0);
+  const double rate = std::sqrt(spec.gravity / spec.LegLength());
+  const int torso = static_cast<int>(Part::kTorso);
+  for (Foot a : {Foot::kLeft, Foot::kRight}) {
+    const WalkerSection s(spec, a, reference);
+    ASSERT_EQ(s.size(), 5);
+    const Eigen::VectorXd x = s.Reduce(reference);
+    const OdeBodiesState lifted = s.Lift(x, 0.0, 0.0);
+    const OdeBodiesState pushed = s.Lift(x + 0.01 * s.PushDirection(WalkerSection::kLegVx), 0.0, 0.0);
+    const int stance_lower = static_cast<int>(a == Foot::kLeft ? Part::kLowerRight : Part::kLowerLeft);
+    EXPECT_NEAR(pushed.bodies[stance_lower].angular_velocity[1] - lifted.bodies[stance_lower].angular_velocity[1],
+                0.01 * rate, 1e-12);
+    EXPECT_NEAR(pushed.bodies[torso].angular_velocity[1], lifted.bodies[torso].angular_velocity[1], 1e-12);
+  }
+}
+
 TEST(ValidationModels, TheCompassGaitHasAPeriodOneGaitAtThreeDegrees) {
   // NOTE: the config's own life (30 s), as `pdw analyze` and the validation target run it: from the
   // base touchdown of a 16-s life Newton's line search stalled at 1.5e-4, above the tolerance (the

@@ -141,7 +141,8 @@ TEST(WalkerSection, ATorsoOnASpringHasItsAngleAndRateAsCoordinates) {
   EXPECT_LT((section.Reduce(lifted) - x).cwiseAbs().maxCoeff(), 1e-12);
 
   // The coordinates are what the spring acts on: turning the torso by d on its hinge, the legs
-  // kept, turns it by d from the legs' bisector as OdeWalker measures it, and likewise its rate.
+  // kept, turns it by d from the legs' bisector as OdeWalker measures it (the same sign), and likewise
+  // its rate.
   const BodyLayout layout = LayOutBody(spec);
   OdeWalker ode(layout, spec);
   ode.RestoreBodies(lifted);
@@ -151,8 +152,8 @@ TEST(WalkerSection, ATorsoOnASpringHasItsAngleAndRateAsCoordinates) {
   turned(rate) += 0.02;
   ode.RestoreBodies(section.Lift(turned, 0, 0));
   const double unit_rate = std::sqrt(spec.gravity / spec.LegLength());
-  EXPECT_NEAR(std::abs(ode.TorsoFromBisector() - from0), 0.01, 1e-9);
-  EXPECT_NEAR(std::abs(ode.TorsoFromBisectorRate() - rate0), 0.02 * unit_rate, 1e-9);
+  EXPECT_NEAR(ode.TorsoFromBisector() - from0, 0.01, 1e-9);
+  EXPECT_NEAR(ode.TorsoFromBisectorRate() - rate0, 0.02 * unit_rate, 1e-9);
   // and leaves every other coordinate where it was.
   Eigen::VectorXd back = section.Reduce(section.Lift(turned, 0, 0)) - x;
   back(angle) -= 0.01;
