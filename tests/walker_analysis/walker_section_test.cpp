@@ -42,17 +42,23 @@ double MaxDifference(const OdeBodiesState& a, const OdeBodiesState& b, bool velo
   return d;
 }
 
+// Lift of `x` where `bodies` are: Lift puts foot A on the incline, the simulated body is where it
+// is, so the lifted body is moved to its left upper leg's place along the slope and its height.
+OdeBodiesState LiftWhereItIs(const WalkerSection& section, const Eigen::VectorXd& x, const OdeBodiesState& bodies) {
+  const auto& leg = bodies.bodies[static_cast<int>(Part::kUpperLeft)];
+  OdeBodiesState lifted = section.Lift(x, leg.position[0], leg.position[1]);
+  const double dz = section.FootHeight(bodies, section.foot());
+  for (auto& b : lifted.bodies) b.position[2] += dz - WalkerSection::kLiftClearance;
+  return lifted;
+}
+
 TEST(WalkerSection, LiftOfReduceGivesBackTheSimulatedBodies) {
   MidStride m;
   ASSERT_TRUE(m.sim.alive());
   const OdeBodiesState bodies = m.sim.bodies();
-  const auto& leg = bodies.bodies[static_cast<int>(Part::kUpperLeft)];
   const WalkerSection section(m.spec, Foot::kLeft, bodies);
   const Eigen::VectorXd x = section.Reduce(bodies);
-  OdeBodiesState lifted = section.Lift(x, leg.position[0], leg.position[1]);
-  // Lift puts foot A on the incline; the simulated body is where it is: compare at its height.
-  const double dz = section.FootHeight(bodies, Foot::kLeft);
-  for (auto& b : lifted.bodies) b.position[2] += dz - WalkerSection::kLiftClearance;
+  const OdeBodiesState lifted = LiftWhereItIs(section, x, bodies);
   // What is left is ODE's joint drift, which Reduce projects away: a micrometre, and the velocity
   // ODE's error correction adds to undo it (ERP * error / dt = 0.2 * 1e-6 m / 1 ms = 2e-4 m/s).
   // A wrong anchor or axis would be off by the joint's speed times its lever, some 0.1 m/s.
@@ -93,12 +99,9 @@ TEST(WalkerSection, ALiftedPerturbationIsAMotionTheJointsAllow) {
   EXPECT_NEAR(sim.InterLegAngle(), x(3), 1e-12);  // as ODE measures it, before any step
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(sim.Step());
   const OdeBodiesState after = sim.bodies();
-  const auto& leg = after.bodies[static_cast<int>(Part::kUpperLeft)];
   // Lifted with this state's own torso angle and spin, which the steps changed.
   const WalkerSection here(m.spec, Foot::kLeft, after);
-  OdeBodiesState relifted = here.Lift(here.Reduce(after), leg.position[0], leg.position[1]);
-  const double dz = here.FootHeight(after, Foot::kLeft);
-  for (auto& b : relifted.bodies) b.position[2] += dz - WalkerSection::kLiftClearance;
+  const OdeBodiesState relifted = LiftWhereItIs(here, here.Reduce(after), after);
   // Measured: 4e-6 m (the perturbed stance's contact impulses load the joints); a lower leg lifted
   // 1 mm off its slider leaves 5e-4 m after the same three steps.
   EXPECT_LT(MaxDifference(relifted, after, false), 2e-5);
@@ -132,10 +135,7 @@ TEST(WalkerSection, ATorsoOnASpringHasItsAngleAndRateAsCoordinates) {
   // only 1.3e-5 rad on its hinge since the launch here; the old section's torso, lifted at the
   // launch's angle, fails the identity of Reduce, and the turn below.)
   const Eigen::VectorXd x = section.Reduce(bodies);
-  const auto& leg = bodies.bodies[static_cast<int>(Part::kUpperLeft)];
-  OdeBodiesState lifted = section.Lift(x, leg.position[0], leg.position[1]);
-  const double dz = section.FootHeight(bodies, Foot::kLeft);
-  for (auto& b : lifted.bodies) b.position[2] += dz - WalkerSection::kLiftClearance;
+  const OdeBodiesState lifted = LiftWhereItIs(section, x, bodies);
   EXPECT_LT(MaxDifference(lifted, bodies, false), 2e-6);
   EXPECT_LT(MaxDifference(lifted, bodies, true), 5e-4);
   EXPECT_LT((section.Reduce(lifted) - x).cwiseAbs().maxCoeff(), 1e-12);
