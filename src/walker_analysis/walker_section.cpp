@@ -95,7 +95,6 @@ WalkerSection::WalkerSection(const WalkerSpec& spec, Foot foot, const OdeBodiesS
   const Rigid leg = FromOde(reference.bodies[kUpperLeft]);
   const Rigid torso = FromOde(reference.bodies[kTorso]);
   reference_ = leg.r;
-  torso_angle_ = TwistAngle(leg.r.transpose() * torso.r * hip_.rotation.transpose(), hip_.axis);
   torso_spin_ = torso.w.dot(leg.r * hip_.axis);
 
   // The coordinates the body can move in (see the header). In the plane the slope frame's y is the
@@ -294,8 +293,9 @@ OdeBodiesState WalkerSection::Place(const Eigen::VectorXd& x, double x0, double 
   Rigid& leg = b[kUpperLeft];
   leg = {Vector3d(x0, y0, 0.0), Exp(x.segment<3>(0)) * reference_, x.segment<3>(6) * speed_, x.segment<3>(9) * rate_};
   // The torso at its coordinates, or at the reference's angle and spin about the hip axis where they
-  // are a symmetry (see the header).
-  const double torso_angle = torso_angle_kept_ ? x(kTorsoAngle) : torso_angle_;
+  // are a symmetry (see the header): a left-out angle is fixed_'s, the reference's; the spin is kept
+  // absolute, not relative to the leg.
+  const double torso_angle = x(kTorsoAngle);
   const double torso_rate = torso_rate_kept_ ? x(kTorsoRate) * rate_ : torso_spin_ - leg.w.dot(leg.r * hip_.axis);
   b[kTorso] = PlaceOnHinge(hip_, leg, torso_angle, torso_rate);
   b[kUpperRight] = PlaceOnHinge(split_, leg, x(3) - spec_.split0, x(12) * rate_);

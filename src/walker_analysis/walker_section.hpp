@@ -159,7 +159,6 @@ class WalkerSection {
   bool pinned_ = false;           // the pinned section (see the header)
   double stance_depth_ = 0;       // pinned: foot B's height minus foot A's in the reference state (m)
   Eigen::Matrix3d reference_;     // the left upper leg's orientation the rotation vector is from
-  double torso_angle_ = 0;        // the torso's angle about the hip axis from layout (rad)
   double torso_spin_ = 0;         // the torso's angular velocity about the hip axis (rad s^-1)
   bool torso_angle_kept_ = false, torso_rate_kept_ = false;  // see the header
   double length_ = 1, speed_ = 1, rate_ = 1;  // l, sqrt(g l), sqrt(g / l)
