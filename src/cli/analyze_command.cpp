@@ -17,6 +17,7 @@
 #include "cli/evaluation_backend.hpp"
 #include "cli/numeric_option.hpp"
 #include "cli/path_checks.hpp"
+#include "core/genes.hpp"
 #include "core/input_error.hpp"
 #include "reports/analysis_figures.hpp"
 #include "sim/evaluate.hpp"
@@ -42,24 +43,51 @@ struct AnalyzeOptions {
   double push_phase = 0;
 };
 
-/// The slopes of "--sweep slope=A:B:N": N values from A to B degrees, in radians.
-std::vector<double> ParseSweep(const std::string& text) {
-  const std::string usage =
-      "expected slope=A:B:N (degrees 0 <= A < B <= 45, N in [2, 200]), got '" + text + "'";
-  if (text.rfind("slope=", 0) != 0) ThrowInputError("", 0, "--sweep", usage);
+/// What "--sweep NAME=A:B:N" asks for: N values of the slope (NAME slope, A and B in degrees) or of
+/// a gene IsSweepableGene allows (in its Table I unit, within its physical limits).
+struct SweepRequest {
+  Gene gene = Gene::kCount;    ///< Gene::kCount: the slope
+  std::vector<double> values;  ///< the slope's in rad, a gene's in its Table I unit
+};
+
+SweepRequest ParseSweep(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  const std::string name = text.substr(0, eq == std::string::npos ? 0 : eq);
+  SweepRequest r;
+  double lo = 0, hi = 45;
+  std::string usage = "expected slope=A:B:N (degrees 0 <= A < B <= 45, N in [2, 200]), got '" + text + "'";
+  if (name != "slope") {
+    const std::optional<Gene> gene = FindGene(name);
+    if (!gene || !IsSweepableGene(*gene)) {
+      ThrowInputError("", 0, "--sweep",
+                      "expected slope=A:B:N or GENE=A:B:N, GENE one of m_h, m_l1, m_l2, m_foot, k_leg, c_leg, kappa_hip, "
+                      "C_hip, got '" + text + "'");
+    }
+    r.gene = *gene;
+    const GeneInfo& info = Info(*gene);
+    lo = info.limit_lo;
+    hi = info.limit_hi;
+    std::ostringstream u;
+    u.precision(10);
+    u << "expected " << name << "=A:B:N (" << info.unit << ", " << lo << " <= A < B <= " << hi
+      << ", N in [2, 200]), got '" << text << "'";
+    usage = u.str();
+  }
   std::vector<std::string> parts;
-  std::stringstream ss(text.substr(6));
+  std::stringstream ss(text.substr(eq + 1));
   for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
   if (parts.size() != 3) ThrowInputError("", 0, "--sweep", usage);
-  const bool bad = !CheckNumber(parts[0], 0.0, 45.0).empty() || !CheckNumber(parts[1], 0.0, 45.0).empty() ||
+  const bool bad = !CheckNumber(parts[0], lo, hi).empty() || !CheckNumber(parts[1], lo, hi).empty() ||
                    !CheckNumber(parts[2], 2, 200).empty();
   if (bad) ThrowInputError("", 0, "--sweep", usage);
   const double a = std::stod(parts[0]), b = std::stod(parts[1]);
   if (!(a < b)) ThrowInputError("", 0, "--sweep", usage);
   const int n = std::stoi(parts[2]);
-  std::vector<double> slopes;
-  for (int i = 0; i < n; ++i) slopes.push_back((a + (b - a) * i / (n - 1)) * std::numbers::pi / 180.0);
-  return slopes;
+  for (int i = 0; i < n; ++i) {
+    const double v = a + (b - a) * i / (n - 1);
+    r.values.push_back(r.gene == Gene::kCount ? v * std::numbers::pi / 180.0 : v);
+  }
+  return r;
 }
 
 std::string Multipliers(const Floquet& f, std::size_t most) {
@@ -162,9 +190,9 @@ void WriteFigures(const std::string& dir, const BodySource& body, const WalkerAn
 /// writes. Bad input throws InputError before any work.
 int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
   const BodySource body = LoadBodySource(o.source, "analyze");
-  std::vector<double> slopes;
+  SweepRequest sweep;
   if (o.sweep_given) {
-    slopes = ParseSweep(o.sweep);
+    sweep = ParseSweep(o.sweep);
     if (!o.out_given) ThrowInputError("", 0, "--sweep", "needs --out DIR for bifurcation.csv");
   }
   if (o.out_given) {
@@ -218,9 +246,11 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
     fs::create_directories(o.out);
     WriteFileAtomically((fs::path(o.out) / "analysis.json").string(), j.dump(2) + "\n");
     reports::BifurcationSeries bifurcation;
-    if (!slopes.empty()) {
+    if (!sweep.values.empty()) {
       // NOTE: 80 transients: the reference walker's dominant multiplier 0.82 leaves 1e-7 of a disturbance.
-      const Continuation c = SweepSlope(body.genome, body.config, options, a, slopes, 80, 16);
+      const Continuation c =
+          sweep.gene == Gene::kCount ? SweepSlope(body.genome, body.config, options, a, sweep.values, 80, 16)
+                                     : SweepGene(body.genome, body.config, options, a, sweep.gene, sweep.values, 80, 16);
       WriteFileAtomically((fs::path(o.out) / "bifurcation.csv").string(), BifurcationCsv(c));
       // A body with no gait at any slope leaves a header-only table: nothing for gnuplot to draw.
       for (const ContinuationPoint& p : c.points) {
@@ -228,7 +258,7 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
         bifurcation.returns = bifurcation.returns || !p.returns.empty();
       }
       if (!bifurcation.Any()) {
-        std::fprintf(stderr, "pdw analyze: no gait at any slope of the sweep; no bifurcation diagram drawn\n");
+        std::fprintf(stderr, "pdw analyze: no gait at any value of the sweep; no bifurcation diagram drawn\n");
       }
     }
     WriteFigures(o.out, body, a, bifurcation);
@@ -258,7 +288,9 @@ void AddAnalyzeCommand(CLI::App& app, Action& action) {
   AddNumericOption(cmd, "--generation", opt->source.generation, "With --run: the fittest of generation G", 0, 999999);
   cmd->add_flag("--json", opt->json, "Print the analysis as one JSON object");
   cmd->add_option("--out", opt->out, "Write analysis.json (and bifurcation.csv with --sweep) into this directory");
-  cmd->add_option("--sweep", opt->sweep, "Continue the gait over slopes: slope=A:B:N (degrees); needs --out");
+  cmd->add_option("--sweep", opt->sweep,
+                  "Continue the gait over N values of the slope (slope=A:B:N, degrees) or of a mass, spring or damper "
+                  "gene (e.g. kappa_hip=A:B:N, its unit); needs --out");
   AddNumericOption(cmd, "--seed", opt->seed, "Seed of the robustness estimates", std::uint64_t{0}, UINT64_MAX)
       ->capture_default_str();
   AddNumericOption(cmd, "--workers", opt->workers, "Threads for the robustness estimates (per rank under mpirun/srun)", 1, 256)->capture_default_str();

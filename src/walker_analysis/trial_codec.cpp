@@ -187,6 +187,7 @@ std::string EncodeSweepContext(const SweepContext& c) {
   w.Put(o.returns);
   w.Put(o.stride_variable);
   w.Put(o.period_tolerance);
+  w.Put(static_cast<int>(c.gene));
   w.PutList(c.halves[0]);
   w.PutList(c.halves[1]);
   w.PutStates({c.guess});
@@ -197,7 +198,7 @@ SweepContext DecodeSweepContext(const std::string& bytes) {
   SweepContext c;
   ContextReader r{bytes};
   c.genome.values = r.Get<decltype(c.genome.values)>();
-  c.config = ParseConfig(r.GetString(), "the slope sweep's config");
+  c.config = ParseConfig(r.GetString(), "the sweep's config");
   c.base = r.Get<int>();
   ContinuationOptions& o = c.options;
   o.newton.tolerance = r.Get<double>();
@@ -208,10 +209,13 @@ SweepContext DecodeSweepContext(const std::string& bytes) {
   o.returns = r.Get<int>();
   o.stride_variable = r.Get<int>();
   o.period_tolerance = r.Get<double>();
+  const int gene = r.Get<int>();
+  if (gene < 0 || gene > static_cast<int>(Gene::kCount)) throw std::invalid_argument("sweep context is malformed");
+  c.gene = static_cast<Gene>(gene);
   c.halves[0] = r.GetList<double>();
   c.halves[1] = r.GetList<double>();
   const std::vector<Eigen::VectorXd> guess = r.GetStates();
-  if (r.at != bytes.size() || guess.size() != 1) throw std::invalid_argument("slope sweep context is malformed");
+  if (r.at != bytes.size() || guess.size() != 1) throw std::invalid_argument("sweep context is malformed");
   c.guess = guess[0];
   return c;
 }

@@ -132,8 +132,10 @@ struct SweepContext {
   Config config;
   int base = -2;
   ContinuationOptions options;         ///< options.newton.period: the branch's period
+  /// The swept gene; Gene::kCount: the slope, in rad (a gene's values are in its Table I unit).
+  Gene gene = Gene::kCount;
   std::vector<double> halves[2];
-  Eigen::VectorXd guess;               ///< where both halves start, at the body's own slope
+  Eigen::VectorXd guess;               ///< where both halves start, at the body's own value
 };
 std::string EncodeSweepContext(const SweepContext& c);
 /// Throws as DecodeRobustnessContext.

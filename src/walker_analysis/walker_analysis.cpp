@@ -20,6 +20,7 @@
 #include "evo/trial_batch.hpp"
 #include "sim/evaluate.hpp"
 #include "sim/noise.hpp"
+#include "sim/walker_spec.hpp"
 #include "walker_analysis/trial_codec.hpp"
 #include "walker_analysis/walker_section.hpp"
 #include "walker_analysis/walker_stride_map.hpp"
@@ -263,7 +264,7 @@ std::shared_ptr<SweepSetup> DecodeSweep(const std::string& context) {
   auto s = std::make_shared<SweepSetup>();
   static_cast<SweepContext&>(*s) = DecodeSweepContext(context);
   s->map = WalkerStrideMap::FromLife(SpecFor(s->genome, s->config), s->config.simulation, s->base);
-  if (!s->map) throw std::invalid_argument("slope sweep: the body's life has no base touchdown");
+  if (!s->map) throw std::invalid_argument("sweep: the body's life has no base touchdown");
   return s;
 }
 
@@ -272,7 +273,16 @@ std::string SweepTrial(const SweepSetup& s, int index) {
   const std::vector<double>& half = s.halves[index];
   if (half.empty()) return EncodeContinuation({});
   const WalkerStrideMap& map = *s.map;
-  const StrideMapFamily family = [&map](double slope) { return map.OnSlope(slope).AsStrideMap(); };
+  StrideMapFamily family = [&map](double slope) { return map.OnSlope(slope).AsStrideMap(); };
+  if (s.gene != Gene::kCount) {
+    // NOTE: from the genome with the config's fixed genes applied, as the map's own body was made
+    // (SpecFor), so that the swept gene is the one value that differs, fixed by the config or not.
+    family = [&map, &s, own = ApplyFixedGenes(s.genome, s.config)](double value) {
+      Genome body = own;
+      body[s.gene] = value;
+      return map.WithBody(MakeWalkerSpec(body, s.config)).AsStrideMap();
+    };
+  }
   return EncodeContinuation(Continue(family, half, s.guess, s.options));
 }
 
@@ -442,9 +452,12 @@ bool LifeKeepsToTheOrbit(const WalkerAnalysis& a) {
   return a.fixed_point.converged && life.periodic && life.period > 0 && a.fixed_point.period % life.period == 0;
 }
 
-Continuation SweepSlope(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,
-                        const WalkerAnalysis& analysis, const std::vector<double>& slopes_rad, int transients,
-                        int returns) {
+namespace {
+
+/// SweepSlope and SweepGene: `gene` Gene::kCount sweeps the slope (rad).
+Continuation Sweep(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,
+                   const WalkerAnalysis& analysis, Gene gene, const std::vector<double>& values, int transients,
+                   int returns) {
   Validate(options);
   const auto map = WalkerStrideMap::FromLife(SpecFor(genome, config), config.simulation, options.base);
   if (!map) return {};
@@ -464,7 +477,7 @@ Continuation SweepSlope(const Genome& genome, const Config& config, const Walker
   c_options.newton.period = options.periods.front();
   if (const FixedPoint& orbit = analysis.fixed_point; orbit.converged) {
     if (orbit.state.size() != guess.size()) {
-      throw std::invalid_argument("SweepSlope: the analysis is not of this genome and config");
+      throw std::invalid_argument("the sweep: the analysis is not of this genome and config");
     }
     guess = orbit.state;
     c_options.newton.period = orbit.period;
@@ -473,21 +486,21 @@ Continuation SweepSlope(const Genome& genome, const Config& config, const Walker
   // NOTE: continued outwards from the body's own slope, where the guess (its orbit) is a
   // gait: up from there, and down from there, then put back in the order given. Started at one end
   // of the range, the first Newton would start a whole range away from any orbit.
-  const double own = map->spec().slope;
+  const double own = gene == Gene::kCount ? map->spec().slope : ApplyFixedGenes(genome, config)[gene];
   std::vector<double> up, down;
-  for (double p : slopes_rad) (p >= own ? up : down).push_back(p);
+  for (double p : values) (p >= own ? up : down).push_back(p);
   std::sort(up.begin(), up.end());
   std::sort(down.begin(), down.end(), std::greater<double>());
   RegisterWalkerAnalysisTrials();
   TrialBatch batch;
   batch.kind = kSweepTrials;
-  batch.context = EncodeSweepContext({genome, config, options.base, c_options, {down, up}, guess});
+  batch.context = EncodeSweepContext({genome, config, options.base, c_options, gene, {down, up}, guess});
   batch.count = 2;
   std::vector<std::string> out(2);
   const std::atomic<bool> never{false};
   ThreadBackend threads(options.threads);
   EvaluationBackend& backend = options.backend ? *options.backend : threads;
-  if (!backend.RunTrials(batch, out, never)) throw std::runtime_error("the slope sweep was stopped by a peer");
+  if (!backend.RunTrials(batch, out, never)) throw std::runtime_error("the sweep was stopped by a peer");
   Continuation all;
   for (const std::string& half : out) {
     Continuation c = DecodeContinuation(half);
@@ -497,6 +510,32 @@ Continuation SweepSlope(const Genome& genome, const Config& config, const Walker
   std::stable_sort(all.points.begin(), all.points.end(),
                    [](const ContinuationPoint& a, const ContinuationPoint& b) { return a.parameter < b.parameter; });
   return all;
+}
+
+}  // namespace
+
+Continuation SweepSlope(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,
+                        const WalkerAnalysis& analysis, const std::vector<double>& slopes_rad, int transients,
+                        int returns) {
+  return Sweep(genome, config, options, analysis, Gene::kCount, slopes_rad, transients, returns);
+}
+
+bool IsSweepableGene(Gene gene) {
+  using enum Gene;
+  for (Gene g : {m_h, m_l1, m_l2, m_foot, k_leg, c_leg, kappa_hip, C_hip}) {
+    if (g == gene) return true;
+  }
+  return false;
+}
+
+Continuation SweepGene(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,
+                       const WalkerAnalysis& analysis, Gene gene, const std::vector<double>& values, int transients,
+                       int returns) {
+  if (!IsSweepableGene(gene)) {
+    throw std::invalid_argument("SweepGene: " + std::string(Info(gene).name) +
+                                " changes the body's shape; valid: m_h, m_l1, m_l2, m_foot, k_leg, c_leg, kappa_hip, C_hip");
+  }
+  return Sweep(genome, config, options, analysis, gene, values, transients, returns);
 }
 
 }  // namespace pdw

@@ -154,4 +154,17 @@ Continuation SweepSlope(const Genome& genome, const Config& config, const Walker
                         const WalkerAnalysis& analysis, const std::vector<double>& slopes_rad, int transients,
                         int returns);
 
+/// Whether a sweep may vary `gene`: the masses, the springs and the dampers (m_h, m_l1, m_l2,
+/// m_foot, k_leg, c_leg, kappa_hip, C_hip). They leave the body's shape, and so its section, as it
+/// is; a length, a radius or the launch would change what the orbit's coordinates mean.
+bool IsSweepableGene(Gene gene);
+
+/// As SweepSlope, over `values` of `gene` (IsSweepableGene; in its Table I unit, as in genome
+/// files; the points' parameter likewise) outwards from the body's own value, everything else the
+/// body's. A gene the config fixes is swept all the same. Throws std::invalid_argument for a gene
+/// that is not sweepable.
+Continuation SweepGene(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,
+                       const WalkerAnalysis& analysis, Gene gene, const std::vector<double>& values, int transients,
+                       int returns);
+
 }  // namespace pdw

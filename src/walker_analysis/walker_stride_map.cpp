@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <tuple>
 
 namespace pdw {
 
@@ -207,6 +209,34 @@ std::optional<Eigen::VectorXd> WalkerStrideMap::Stride(const Eigen::VectorXd& x,
 WalkerStrideMap WalkerStrideMap::OnSlope(double slope) const {
   WalkerStrideMap m = *this;
   m.spec_.slope = slope;
+  return m;
+}
+
+namespace {
+
+// What the section's coordinates and lift are built on (WalkerSection): the geometry, the model
+// options, which torso coordinates are kept, and the launch split the inter-leg angle counts from.
+bool SameShape(const WalkerSpec& a, const WalkerSpec& b) {
+  auto capsule = [](const CapsuleSpec& c) { return std::tuple(c.radius, c.length); };
+  auto shape = [&](const WalkerSpec& s) {
+    return std::tuple(s.gravity, s.time_step, s.torso_side, s.hip_width, capsule(s.upper), capsule(s.lower),
+                      capsule(s.arm), s.arm_offset, s.feet, s.foot_radius, s.foot_drop, s.foot_forward,
+                      s.leg_compression_max, s.leg_extension_max, s.hip_rest, s.torso_stiffness != 0,
+                      s.torso_damping != 0, s.torso_height, s.planar, s.point_masses, s.rigid_legs,
+                      s.leg_mass_position, s.split0);
+  };
+  return shape(a) == shape(b);
+}
+
+}  // namespace
+
+WalkerStrideMap WalkerStrideMap::WithBody(const WalkerSpec& spec) const {
+  if (!SameShape(spec, spec_)) {
+    throw std::invalid_argument("WalkerStrideMap::WithBody: the body's shape differs from the map's (valid: "
+                                "other masses, springs, dampers or slope only)");
+  }
+  WalkerStrideMap m = *this;
+  m.spec_ = spec;
   return m;
 }
 

@@ -63,6 +63,11 @@ class WalkerStrideMap {
   std::optional<double> StrideTime(const Eigen::VectorXd& x) const;
   /// The same map on another slope (for a continuation; the section and base are kept).
   WalkerStrideMap OnSlope(double slope) const;
+  /// The same map for `spec`, a body of the same shape with other masses, springs, dampers or slope
+  /// (for a continuation over a gene; the section and base are kept). Throws std::invalid_argument
+  /// when `spec` changes what the section is built on: a length, a radius, the feet, the torso's
+  /// size, height or spring's presence, the model options or the launch pose.
+  WalkerStrideMap WithBody(const WalkerSpec& spec) const;
   /// The map as the analysis library's callable (it holds a copy of this map).
   StrideMap AsStrideMap() const;
 

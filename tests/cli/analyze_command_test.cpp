@@ -116,6 +116,10 @@ TEST(AnalyzeCommand, BadInputIsOneLineAndExitCodeTwo) {
       {"analyze " + kRef + " --out " + out.string() + " --sweep slope=1:99:3", "--sweep: expected slope=A:B:N"},
       {"analyze " + kRef + " --out " + out.string() + " --sweep tilt=1:2:3", "--sweep: expected slope=A:B:N"},
       {"analyze " + kRef + " --out " + out.string() + " --sweep slope=1:2:1", "--sweep: expected slope=A:B:N"},
+      // A gene is swept within its physical limits, named with its unit; a length is not swept at all.
+      {"analyze " + kRef + " --out " + out.string() + " --sweep kappa_hip=-1:2:3",
+       "--sweep: expected kappa_hip=A:B:N (N m degree^-1, 0 <= A < B <= "},
+      {"analyze " + kRef + " --out " + out.string() + " --sweep l_l1=0.3:0.4:3", "GENE one of m_h, m_l1"},
       {"analyze " + kRef + " --run " + out.string(), "give --genome with --config, or --run"},
       {"analyze --genome " + kSrc + "/configs/genomes/reference.json", "--genome and --config go together"},
       {"analyze " + kRef + " --generation 3", "--generation: needs --run"},

@@ -154,6 +154,60 @@ TEST(WalkerAnalysis, TheSlopeSweepContinuesAPeriodTwoOrbitAtItsPeriod) {
   EXPECT_EQ(p.attractor_period, 2);  // and the attractor from it repeats every second stride
 }
 
+// A sweep over a gene continues the orbit on the body with that gene's value: the reference walker's
+// orbit followed from its own hip mass (5.49 kg) to 5.6 kg is the orbit the analysis finds of the
+// body built with 5.6 kg from its own life. Would fail were the value not applied (the orbit stays
+// the 5.49 kg one, 0.004 away in the leg's spin), applied to another gene or in another unit,
+// or the gene lost between the sweep and its trials (5.6 would be taken as a slope in rad).
+TEST(WalkerAnalysis, AGeneSweepFindsTheOrbitOfTheBodyBuiltWithThatValue) {
+  const Config c = ReferenceConfig();
+  const Genome g = testing_support::ReferenceGenome(c);
+  WalkerAnalysisOptions o;
+  o.robustness = false;
+  const WalkerAnalysis own = AnalyzeWalker(g, c, o);
+  ASSERT_TRUE(IsCertified(own));
+  ASSERT_LT(g[Gene::m_h], 5.6);
+  const Continuation sweep = SweepGene(g, c, o, own, Gene::m_h, {5.6}, 8, 8);
+  ASSERT_EQ(sweep.points.size(), 1u);
+  const ContinuationPoint& p = sweep.points[0];
+  EXPECT_EQ(p.parameter, 5.6);  // in the gene's own unit, kg
+  ASSERT_TRUE(p.fixed_point.converged) << p.fixed_point.failure;
+
+  Genome heavier = g;
+  heavier[Gene::m_h] = 5.6;
+  const WalkerAnalysis built = AnalyzeWalker(heavier, c, o);
+  ASSERT_TRUE(built.fixed_point.converged) << built.verdict;
+  // NOTE: the first three coordinates, the left upper leg's orientation, are measured from each
+  // map's own first touchdown (WalkerSection's reference), which the two lives reach in other
+  // poses; the others (the split, the springs, the velocities and rates) are the body's alone.
+  const int n = static_cast<int>(p.fixed_point.state.size()) - 3;
+  ASSERT_EQ(own.coordinates[3], "inter_leg_angle");
+  const double apart = (p.fixed_point.state - own.fixed_point.state).tail(n).cwiseAbs().maxCoeff();
+  EXPECT_GT(apart, 1e-3) << "the hip mass moves the orbit";
+  EXPECT_LT((p.fixed_point.state - built.fixed_point.state).tail(n).cwiseAbs().maxCoeff(), 1e-4 * apart);
+  EXPECT_NEAR(p.floquet.max_abs, built.floquet.max_abs, 1e-4);
+}
+
+// A gene that shapes the body is not swept: the section's coordinates are built on the shape.
+TEST(WalkerAnalysis, AGeneSweepRefusesALengthAndAMapRefusesAnotherShape) {
+  EXPECT_TRUE(IsSweepableGene(Gene::kappa_hip));
+  EXPECT_TRUE(IsSweepableGene(Gene::m_foot));
+  EXPECT_FALSE(IsSweepableGene(Gene::l_l1));
+  EXPECT_FALSE(IsSweepableGene(Gene::r_foot));
+  EXPECT_FALSE(IsSweepableGene(Gene::theta_ini));
+  EXPECT_FALSE(IsSweepableGene(Gene::slope)) << "the slope has its own sweep, in rad";
+  const Config c = ReferenceConfig();
+  const Genome g = testing_support::ReferenceGenome(c);
+  EXPECT_THROW(SweepGene(g, c, {}, WalkerAnalysis{}, Gene::l_l1, {0.4}, 8, 8), std::invalid_argument);
+  WalkerSpec longer = ReferenceMap().spec();
+  longer.upper.length *= 1.01;
+  EXPECT_THROW(ReferenceMap().WithBody(longer), std::invalid_argument);
+  WalkerSpec springier = ReferenceMap().spec();
+  springier.hip_stiffness *= 1.01;
+  springier.torso_mass *= 1.01;
+  EXPECT_NO_THROW(ReferenceMap().WithBody(springier));
+}
+
 // "Certified at both steps" is one orbit's: at the same period at half the time step, with the
 // life there keeping to it. Made-up analyses: would fail were the period not compared, either
 // certificate not asked, or the half step's life not asked to repeat at a divisor of the period.
