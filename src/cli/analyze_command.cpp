@@ -39,6 +39,7 @@ struct AnalyzeOptions {
   bool out_given = false, sweep_given = false;
   std::uint64_t seed = 1;
   int workers = 1, samples = 0;
+  int base = -2;  // WalkerAnalysisOptions::base's default
   double tolerance = 0, step = 0;  // 0: the library's defaults
   double push_phase = 0;
 };
@@ -206,6 +207,7 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
   if (!(o.push_phase < 1)) ThrowInputError("", 0, "--push-phase", "1 is out of range [0, 1) (a fraction of the stride)");
   WalkerAnalysisOptions options;
   options.push_phase = o.push_phase;
+  options.base = o.base;
   options.seed = o.seed;
   options.threads = o.workers;
   options.backend = &backend;
@@ -303,6 +305,11 @@ void AddAnalyzeCommand(CLI::App& app, Action& action) {
                    1e-8, 0.1);
   AddNumericOption(cmd, "--push-phase", opt->push_phase,
                    "When the robustness pushes act: a fraction [0, 1) of the stride after foot A's touchdown", 0.0, 1.0)
+      ->capture_default_str();
+  AddNumericOption(cmd, "--base", opt->base,
+                   "Which touchdown of foot A starts Newton: 0-based, negative from the last (-2: the most settled "
+                   "with a stride after it; 0 or 1 for a gait that falls within a few strides)",
+                   -100000, 100000)
       ->capture_default_str();
   cmd->add_flag("--no-robustness", opt->no_robustness, "Skip the robustness estimates (the costly part)");
   cmd->add_flag("--half-step", opt->half_step,

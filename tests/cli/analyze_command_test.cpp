@@ -108,6 +108,29 @@ TEST(AnalyzeCommand, TheRunnerIsSaidPlainlyNotToRun) {
   EXPECT_EQ(j["verdict"].get<std::string>().rfind(j["gait"]["class"].get<std::string>() + ":", 0), 0u) << j["verdict"];
 }
 
+// --base: a body that runs three clean strides and falls (the planar MAP-Elites search's body 938)
+// has a running orbit near its first touchdown and none near its last, where the default base
+// starts Newton on a stride that falls. Would fail were --base not passed to the analysis, or
+// counted from the other end.
+TEST(AnalyzeCommand, ANewtonBaseEarlyInAShortLifeFindsItsRunningOrbit) {
+  const std::string body = "--config " + kSrc + "/tests/walker_analysis/data/planar_runner_transient.yaml --genome " +
+                           kSrc + "/tests/walker_analysis/data/planar_runner_transient.json --no-robustness --json";
+  const CommandResult last = Pdw("analyze " + body);
+  ASSERT_EQ(last.code, 0) << last.out;
+  const auto l = nlohmann::json::parse(last.out);
+  EXPECT_EQ(l["gait"]["class"], "run");
+  EXPECT_FALSE(l["fixed_point"]["converged"].get<bool>());
+  const CommandResult first = Pdw("analyze " + body + " --base 0");
+  ASSERT_EQ(first.code, 0) << first.out;
+  const auto f = nlohmann::json::parse(first.out);
+  ASSERT_TRUE(f["fixed_point"]["converged"].get<bool>()) << f["verdict"];
+  EXPECT_EQ(f["fixed_point"]["period"], 1);
+  EXPECT_LT(f["fixed_point"]["residual"].get<double>(), 1e-9);
+  EXPECT_GT(f["floquet"]["max_abs"].get<double>(), 1.0) << "measured 5.31: an unstable run";
+  EXPECT_FALSE(f["certified"].get<bool>());
+  EXPECT_EQ(f["touchdowns"], l["touchdowns"]) << "the same life, analysed from another of its touchdowns";
+}
+
 TEST(AnalyzeCommand, BadInputIsOneLineAndExitCodeTwo) {
   const auto out = TempDir("bad");
   struct Case { std::string args, says; };
@@ -120,6 +143,7 @@ TEST(AnalyzeCommand, BadInputIsOneLineAndExitCodeTwo) {
       {"analyze " + kRef + " --out " + out.string() + " --sweep kappa_hip=-1:2:3",
        "--sweep: expected kappa_hip=A:B:N (N m degree^-1, 0 <= A < B <= "},
       {"analyze " + kRef + " --out " + out.string() + " --sweep l_l1=0.3:0.4:3", "GENE one of m_h, m_l1"},
+      {"analyze " + kRef + " --base 100001", "--base: 100001 is out of range [-100000, 100000]"},
       {"analyze " + kRef + " --run " + out.string(), "give --genome with --config, or --run"},
       {"analyze --genome " + kSrc + "/configs/genomes/reference.json", "--genome and --config go together"},
       {"analyze " + kRef + " --generation 3", "--generation: needs --run"},
