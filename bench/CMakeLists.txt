@@ -30,3 +30,18 @@ target_compile_definitions(sim_bench PRIVATE PDW_SOURCE_DIR="${PROJECT_SOURCE_DI
 # a timing benchmark: it reads finished run directories.
 add_executable(search_compare search_compare.cpp)
 target_link_libraries(search_compare PRIVATE pdw::reports pdw::walker_analysis pdw::evo pdw_options)
+
+# How stable a body's orbit can be made by its genes alone: Nelder-Mead (NLopt) on the largest
+# multiplier (docs/search.md, "A running orbit, found by Newton"). An experiment program, like
+# search_compare.
+find_package(NLopt REQUIRED CONFIG)
+add_executable(orbit_stabilizer orbit_stabilizer.cpp)
+target_link_libraries(orbit_stabilizer PRIVATE pdw::walker_analysis NLopt::nlopt pdw_options)
+# Its check: on the planar body whose running orbit has max |multiplier| 5.31, 40 evaluations lower
+# it below 5 (measured: 2.93 at the 34th). Fails were the genes not applied to the map.
+add_test(NAME OrbitStabilizer.LowersARunningOrbitsLargestMultiplier
+         COMMAND orbit_stabilizer --config ${PROJECT_SOURCE_DIR}/tests/walker_analysis/data/planar_runner_transient.yaml
+                 --genome ${PROJECT_SOURCE_DIR}/tests/walker_analysis/data/planar_runner_transient.json
+                 --step 0.1 --evaluations 40)
+set_tests_properties(OrbitStabilizer.LowersARunningOrbitsLargestMultiplier PROPERTIES
+                     PASS_REGULAR_EXPRESSION "best max \\|multiplier\\| [0-4]\\.[0-9]+ after 40 evaluations")

@@ -483,7 +483,7 @@ Continuation Sweep(const Genome& genome, const Config& config, const WalkerAnaly
     c_options.newton.period = orbit.period;
     if (analysis.relative_step > 0) c_options.newton.relative_step = analysis.relative_step;
   }
-  // NOTE: continued outwards from the body's own slope, where the guess (its orbit) is a
+  // NOTE: continued outwards from the body's own value, where the guess (its orbit) is a
   // gait: up from there, and down from there, then put back in the order given. Started at one end
   // of the range, the first Newton would start a whole range away from any orbit.
   const double own = gene == Gene::kCount ? map->spec().slope : ApplyFixedGenes(genome, config)[gene];
