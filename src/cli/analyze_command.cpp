@@ -120,6 +120,9 @@ void PrintText(const BodySource& body, const WalkerAnalysis& a) {
   if (fp.converged) {
     std::printf("floquet: max |multiplier| %.4g, %s; largest: %s\n", a.floquet.max_abs,
                 a.floquet.stable ? "stable" : "unstable", Multipliers(a.floquet, 5).c_str());
+    std::string strides;
+    for (StrideKind k : a.orbit_strides) strides += (strides.empty() ? "" : ", ") + std::string(StrideKindName(k));
+    std::printf("orbit's strides (foot A's, by the gait classifier): %s\n", strides.empty() ? "none completed" : strides.c_str());
   }
   if (a.robustness) {
     const WalkerRobustness& r = *a.robustness;

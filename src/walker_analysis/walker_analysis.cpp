@@ -363,6 +363,9 @@ WalkerAnalysis AnalyzeWalker(const Genome& genome, const Config& config, const W
       }
     }
     if (a.fixed_point.converged) {
+      for (const Stride& s : map->StridesFrom(a.fixed_point.state, a.fixed_point.period)) {
+        a.orbit_strides.push_back(KindOf(s, GaitCriteria{}));
+      }
       if (options.robustness) a.robustness = MeasureRobustness(*map, genome, config, a.fixed_point, options);
     }
   }
@@ -390,6 +393,9 @@ nlohmann::json ToJson(const WalkerAnalysis& a) {
     j["fixed_point"] = nullptr;
   }
   j["floquet"] = a.fixed_point.converged ? ToJson(a.floquet) : nlohmann::json(nullptr);
+  nlohmann::json strides = nlohmann::json::array();
+  for (StrideKind k : a.orbit_strides) strides.push_back(StrideKindName(k));
+  j["orbit_strides"] = a.fixed_point.converged ? strides : nlohmann::json(nullptr);
   if (a.robustness) {
     const WalkerRobustness& r = *a.robustness;
     nlohmann::json rj;
@@ -518,6 +524,18 @@ Continuation SweepSlope(const Genome& genome, const Config& config, const Walker
                         const WalkerAnalysis& analysis, const std::vector<double>& slopes_rad, int transients,
                         int returns) {
   return Sweep(genome, config, options, analysis, Gene::kCount, slopes_rad, transients, returns);
+}
+
+std::string_view StrideKindName(StrideKind kind) {
+  switch (kind) {
+    case StrideKind::kOneFoot: return "one_foot";
+    case StrideKind::kTwice: return "twice";
+    case StrideKind::kTogether: return "together";
+    case StrideKind::kWalking: return "walking";
+    case StrideKind::kRunning: return "running";
+    case StrideKind::kMixed: return "mixed";
+  }
+  return "mixed";
 }
 
 bool IsSweepableGene(Gene gene) {

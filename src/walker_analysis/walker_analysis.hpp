@@ -96,10 +96,17 @@ struct WalkerAnalysis {
   /// 0, or the strides walked on from the base touchdown before Newton found the reported (stable)
   /// orbit, when the orbit found from the base itself was unstable (WalkerAnalysisOptions::settle_strides).
   int settled_strides = 0;
+  /// What the orbit's own strides are (foot A's, `period` of them from the fixed point, judged as
+  /// the gait class judges a life's; sim/gait.hpp KindOf): an orbit found near a life that falls
+  /// is a run, a skip or a walk by these, not by the life's class. Empty unless converged.
+  std::vector<StrideKind> orbit_strides;
   std::optional<WalkerRobustness> robustness;
   /// In one sentence: what the body does and whether its gait is a certified limit cycle.
   std::string verdict;
 };
+
+/// "one_foot", "twice", "together", "walking", "running" or "mixed" (docs/gaits.md, the strides).
+std::string_view StrideKindName(StrideKind kind);
 
 /// Makes the robustness trials known to this process's backends (evo/trial_batch.hpp). Every rank
 /// of an MPI job that may run them calls it before serving; AnalyzeWalker calls it itself.

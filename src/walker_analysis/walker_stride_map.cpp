@@ -206,6 +206,28 @@ std::optional<Eigen::VectorXd> WalkerStrideMap::Stride(const Eigen::VectorXd& x,
   return section_.Reduce(end.touchdown.bodies);
 }
 
+std::vector<pdw::Stride> WalkerStrideMap::StridesFrom(const Eigen::VectorXd& x, int strides) const {
+  if (x.size() != section_.size() || !x.allFinite()) return {};
+  Simulation sim(spec_, def_);
+  sim.AlignTouchdowns(true);
+  SimState state = base_;
+  state.bodies = section_.Lift(x, base_x_, base_y_);
+  state.bodies.swinging = base_bodies_.swinging;
+  sim.RestoreState(state);
+  const Foot a = section_.foot();
+  // NOTE: the recorder comes with the base state, foot A's stride open from the base touchdown
+  // (the section), so the strides it closes from here on are the ones from x.
+  const std::size_t before = base_.gait.strides()[static_cast<int>(a)].size();
+  for (int k = 0; k < strides; ++k) {
+    const StrideEnd end =
+        RunToTouchdown(sim, def_.lift_clearance, max_stride_time_, [a](Foot f, const Simulation&) { return f == a; });
+    if (end.kind != StrideEnd::Kind::kTouchdown) break;
+  }
+  const SimState end = sim.SaveState();
+  const std::vector<pdw::Stride>& all = end.gait.strides()[static_cast<int>(a)];
+  return {all.begin() + static_cast<std::ptrdiff_t>(std::min(before, all.size())), all.end()};
+}
+
 WalkerStrideMap WalkerStrideMap::OnSlope(double slope) const {
   WalkerStrideMap m = *this;
   m.spec_.slope = slope;

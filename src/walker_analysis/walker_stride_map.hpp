@@ -61,6 +61,11 @@ class WalkerStrideMap {
   std::optional<Eigen::VectorXd> StrideWithPush(const Eigen::VectorXd& x, double after, const Eigen::Vector3d& dv) const;
   /// The time from the section at `x` to the next (unit: s); nullopt if there is no next.
   std::optional<double> StrideTime(const Eigen::VectorXd& x) const;
+  /// Foot A's next `strides` strides from the section at `x`, as the life's gait recorder reads
+  /// them (sim/gait.hpp: the other foot's landings and phase, flight, double support): what an
+  /// orbit's footfalls are, where the life's class says only what the life did. Fewer when the
+  /// body dies or a stride takes longer than max_stride_time().
+  std::vector<pdw::Stride> StridesFrom(const Eigen::VectorXd& x, int strides) const;
   /// The same map on another slope (for a continuation; the section and base are kept).
   WalkerStrideMap OnSlope(double slope) const;
   /// The same map for `spec`, a body of the same shape with other masses, springs, dampers or slope

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <thread>
 
@@ -186,6 +187,43 @@ TEST(WalkerAnalysis, AGeneSweepFindsTheOrbitOfTheBodyBuiltWithThatValue) {
   EXPECT_GT(apart, 1e-3) << "the hip mass moves the orbit";
   EXPECT_LT((p.fixed_point.state - built.fixed_point.state).tail(n).cwiseAbs().maxCoeff(), 1e-4 * apart);
   EXPECT_NEAR(p.floquet.max_abs, built.floquet.max_abs, 1e-4);
+}
+
+// The orbit's own strides, judged as a life's are: the reference walker's orbit walks, the skip's
+// period-2 orbit has one stride in which the other foot lands twice and one in which it does not
+// land, and the orbit found near the first touchdown of a body that falls after three running
+// strides runs. Would fail were the strides read from the life (938's life ends in a fall, the
+// skip's would give 37 strides), from the base touchdown rather than the fixed point, or were the
+// recorder's strides before the section counted.
+TEST(WalkerAnalysis, AnOrbitsOwnStridesSayWhetherItWalksSkipsOrRuns) {
+  WalkerAnalysisOptions o;
+  o.robustness = false;
+  const Config ref = ReferenceConfig();
+  const WalkerAnalysis walker = AnalyzeWalker(testing_support::ReferenceGenome(ref), ref, o);
+  ASSERT_TRUE(walker.fixed_point.converged);
+  EXPECT_EQ(walker.orbit_strides, std::vector<StrideKind>{StrideKind::kWalking});
+
+  const auto data = [](const std::string& stem) {
+    const Config c = LoadConfig(testing_support::SourcePath("tests/walker_analysis/data/" + stem + ".yaml"));
+    return std::pair(c, LoadGenome(testing_support::SourcePath("tests/walker_analysis/data/" + stem + ".json"), c));
+  };
+  const auto [skip_config, skip_genome] = data("planar_period2");
+  const WalkerAnalysis skip = AnalyzeWalker(skip_genome, skip_config, o);
+  ASSERT_TRUE(skip.fixed_point.converged);
+  ASSERT_EQ(skip.fixed_point.period, 2);
+  EXPECT_EQ(skip.evaluation.gait.gait, GaitClass::kSkip);
+  ASSERT_EQ(skip.orbit_strides.size(), 2u);
+  EXPECT_NE(std::find(skip.orbit_strides.begin(), skip.orbit_strides.end(), StrideKind::kTwice), skip.orbit_strides.end());
+  EXPECT_NE(std::find(skip.orbit_strides.begin(), skip.orbit_strides.end(), StrideKind::kOneFoot), skip.orbit_strides.end());
+
+  const auto [run_config, run_genome] = data("planar_runner_transient");
+  WalkerAnalysisOptions first = o;
+  first.base = 0;
+  const WalkerAnalysis runner = AnalyzeWalker(run_genome, run_config, first);
+  ASSERT_TRUE(runner.fixed_point.converged) << runner.verdict;
+  EXPECT_EQ(runner.fixed_point.period, 1);
+  EXPECT_EQ(runner.orbit_strides, std::vector<StrideKind>{StrideKind::kRunning});
+  EXPECT_EQ(StrideKindName(StrideKind::kRunning), "running");
 }
 
 // A gene that shapes the body is not swept: the section's coordinates are built on the shape.
