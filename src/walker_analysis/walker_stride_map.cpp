@@ -186,17 +186,21 @@ std::optional<double> WalkerStrideMap::StrideTime(const Eigen::VectorXd& x) cons
   return t;
 }
 
+void WalkerStrideMap::StartAt(Simulation& sim, const Eigen::VectorXd& x) const {
+  sim.AlignTouchdowns(true);
+  SimState state = base_;
+  state.bodies = section_.Lift(x, base_x_, base_y_);
+  state.bodies.swinging = base_bodies_.swinging;
+  sim.RestoreState(state);
+}
+
 std::optional<Eigen::VectorXd> WalkerStrideMap::Stride(const Eigen::VectorXd& x, double slope,
                                                        const std::optional<StridePush>& push, double* time) const {
   if (x.size() != section_.size() || !x.allFinite()) return std::nullopt;
   WalkerSpec spec = spec_;
   spec.slope = slope;
   Simulation sim(spec, def_);
-  sim.AlignTouchdowns(true);
-  SimState state = base_;
-  state.bodies = section_.Lift(x, base_x_, base_y_);
-  state.bodies.swinging = base_bodies_.swinging;
-  sim.RestoreState(state);
+  StartAt(sim, x);
   const double start = sim.time();
   const Foot a = section_.foot();
   const StrideEnd end =
@@ -209,11 +213,7 @@ std::optional<Eigen::VectorXd> WalkerStrideMap::Stride(const Eigen::VectorXd& x,
 std::vector<pdw::Stride> WalkerStrideMap::StridesFrom(const Eigen::VectorXd& x, int strides) const {
   if (x.size() != section_.size() || !x.allFinite()) return {};
   Simulation sim(spec_, def_);
-  sim.AlignTouchdowns(true);
-  SimState state = base_;
-  state.bodies = section_.Lift(x, base_x_, base_y_);
-  state.bodies.swinging = base_bodies_.swinging;
-  sim.RestoreState(state);
+  StartAt(sim, x);
   const Foot a = section_.foot();
   // NOTE: the recorder comes with the base state, foot A's stride open from the base touchdown
   // (the section), so the strides it closes from here on are the ones from x.

@@ -84,6 +84,9 @@ class WalkerStrideMap {
  private:
   WalkerStrideMap(const WalkerSpec& spec, const SimulationDef& def, WalkerSection section)
       : spec_(spec), def_(def), section_(std::move(section)) {}
+  /// Puts `sim` (of this map's body, on any slope) at the section state `x`: the bodies lifted out
+  /// of x, everything else the base touchdown's, touchdown-aligned stepping on.
+  void StartAt(Simulation& sim, const Eigen::VectorXd& x) const;
   /// One stride from `x` on `slope`, with `push` if given; its duration into `time` if not null.
   std::optional<Eigen::VectorXd> Stride(const Eigen::VectorXd& x, double slope, const std::optional<StridePush>& push,
                                         double* time) const;
