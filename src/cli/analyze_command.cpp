@@ -61,8 +61,7 @@ SweepRequest ParseSweep(const std::string& text) {
     const std::optional<Gene> gene = FindGene(name);
     if (!gene || !IsSweepableGene(*gene)) {
       ThrowInputError("", 0, "--sweep",
-                      "expected slope=A:B:N or GENE=A:B:N, GENE one of m_h, m_l1, m_l2, m_foot, k_leg, c_leg, kappa_hip, "
-                      "C_hip, got '" + text + "'");
+                      "expected slope=A:B:N or GENE=A:B:N, GENE one of " + SweepableGeneNames() + ", got '" + text + "'");
     }
     r.gene = *gene;
     const GeneInfo& info = Info(*gene);

@@ -538,20 +538,27 @@ std::string_view StrideKindName(StrideKind kind) {
   return "mixed";
 }
 
+namespace {
+constexpr Gene kSweepableGenes[] = {Gene::m_h,   Gene::m_l1,  Gene::m_l2,       Gene::m_foot,
+                                    Gene::k_leg, Gene::c_leg, Gene::kappa_hip, Gene::C_hip};
+}  // namespace
+
 bool IsSweepableGene(Gene gene) {
-  using enum Gene;
-  for (Gene g : {m_h, m_l1, m_l2, m_foot, k_leg, c_leg, kappa_hip, C_hip}) {
-    if (g == gene) return true;
-  }
-  return false;
+  return std::find(std::begin(kSweepableGenes), std::end(kSweepableGenes), gene) != std::end(kSweepableGenes);
+}
+
+std::string SweepableGeneNames() {
+  std::string names;
+  for (Gene g : kSweepableGenes) names += (names.empty() ? "" : ", ") + std::string(Info(g).name);
+  return names;
 }
 
 Continuation SweepGene(const Genome& genome, const Config& config, const WalkerAnalysisOptions& options,
                        const WalkerAnalysis& analysis, Gene gene, const std::vector<double>& values, int transients,
                        int returns) {
   if (!IsSweepableGene(gene)) {
-    throw std::invalid_argument("SweepGene: " + std::string(Info(gene).name) +
-                                " changes the body's shape; valid: m_h, m_l1, m_l2, m_foot, k_leg, c_leg, kappa_hip, C_hip");
+    throw std::invalid_argument("SweepGene: " + std::string(Info(gene).name) + " changes the body's shape; valid: " +
+                                SweepableGeneNames());
   }
   return Sweep(genome, config, options, analysis, gene, values, transients, returns);
 }

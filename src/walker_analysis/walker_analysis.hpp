@@ -165,6 +165,8 @@ Continuation SweepSlope(const Genome& genome, const Config& config, const Walker
 /// m_foot, k_leg, c_leg, kappa_hip, C_hip). They leave the body's shape, and so its section, as it
 /// is; a length, a radius or the launch would change what the orbit's coordinates mean.
 bool IsSweepableGene(Gene gene);
+/// Those genes' names, comma-separated, in gene-table order (for messages that list what is allowed).
+std::string SweepableGeneNames();
 
 /// As SweepSlope, over `values` of `gene` (IsSweepableGene; in its Table I unit, as in genome
 /// files; the points' parameter likewise) outwards from the body's own value, everything else the
