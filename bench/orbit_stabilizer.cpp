@@ -78,14 +78,19 @@ int Run(int argc, char** argv) {
 
   const auto map = WalkerStrideMap::FromLife(SpecFor(own, config), config.simulation, base);
   if (!map) ThrowInputError(genome_path, 0, "--base", "the body's life has no such touchdown of foot A");
+  // NOTE: the analysis's residual tolerance, but NewtonOptions' own difference step (cbrt of the
+  // machine epsilon), not the analysis's 1e-6 with fallbacks: one step at every point, so that the
+  // objective does not jump where a fallback would be taken. Hence its 5.3081 for body 938 against
+  // pdw analyze's 5.3078.
   NewtonOptions newton;
-  newton.tolerance = 1e-9;  // WalkerAnalysisOptions' default
+  newton.tolerance = WalkerAnalysisOptions{}.tolerance;
   const FixedPoint start = FindFixedPoint(map->AsStrideMap(), map->base_state(), newton);
   if (!start.converged) {
     std::printf("no orbit from touchdown %d: %s, residual %.3g\n", base, start.failure.c_str(), start.residual);
     return 1;
   }
-  std::printf("the body's own orbit: max |multiplier| %.4f\n", FloquetMultipliers(start.jacobian).max_abs);
+  double best = FloquetMultipliers(start.jacobian).max_abs;
+  std::printf("the body's own orbit: max |multiplier| %.4f\n", best);
 
   std::vector<double> lo(n), hi(n), u(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -95,7 +100,6 @@ int Run(int argc, char** argv) {
     u[i] = hi[i] > lo[i] ? (own[genes[i]] - lo[i]) / (hi[i] - lo[i]) : 0.0;
   }
   Eigen::VectorXd last = start.state;
-  double best = FloquetMultipliers(start.jacobian).max_abs;
   std::vector<double> best_u = u;
   int count = 0;
   auto objective = [&](const std::vector<double>& x) {
