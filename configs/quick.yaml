@@ -14,8 +14,8 @@
 # the step grid). Measured (docs/search.md, "the certificates at half the time step"): seeds 1 to 5
 # all end on a walker certified at 1 and 0.5 ms, period 1 (max |multiplier| at 1 ms / 0.5 ms: seed
 # 1 0.960 / 0.993, 2, the demo's, 0.834 / 0.968, 3 0.874 / 0.901, 4 0.740 / 0.872, 5 0.949 /
-# 0.967); with --workers 2 the demo's seed 2 takes 32 s of wall time, seed 4 the longest, 138 s
-# (docs/benchmarks.md, "The half-step life first").
+# 0.967); with --workers 2 the demo's seed 2 takes 26 s of wall time, seed 4 the longest, 108 s
+# (docs/benchmarks.md, "The quick job re-timed").
 world:
   slope_deg: 5
   feet: true
