@@ -36,7 +36,7 @@ target_link_libraries(search_compare PRIVATE pdw::reports pdw::walker_analysis p
 # search_compare.
 find_package(NLopt REQUIRED CONFIG)
 add_executable(orbit_stabilizer orbit_stabilizer.cpp)
-target_link_libraries(orbit_stabilizer PRIVATE pdw::walker_analysis NLopt::nlopt pdw_options)
+target_link_libraries(orbit_stabilizer PRIVATE pdw::walker_analysis pdw::evo NLopt::nlopt pdw_options)
 # Its check: on the planar body whose running orbit has max |multiplier| 5.31, 40 evaluations lower
 # it below 5 (measured: 2.93 at the 34th). Fails were the genes not applied to the map.
 add_test(NAME OrbitStabilizer.LowersARunningOrbitsLargestMultiplier
@@ -45,3 +45,11 @@ add_test(NAME OrbitStabilizer.LowersARunningOrbitsLargestMultiplier
                  --step 0.1 --evaluations 40)
 set_tests_properties(OrbitStabilizer.LowersARunningOrbitsLargestMultiplier PROPERTIES
                      PASS_REGULAR_EXPRESSION "best max \\|multiplier\\| [0-4]\\.[0-9]+ after 40 evaluations")
+# The same with CMA-ES, its samples on two threads (70 evaluations, 7 generations of 10; measured:
+# 2.645 at the 69th, the same as on one thread). Fails were the samples' genes or costs mixed up.
+add_test(NAME OrbitStabilizer.CmaesLowersARunningOrbitsLargestMultiplier
+         COMMAND orbit_stabilizer --config ${PROJECT_SOURCE_DIR}/tests/walker_analysis/data/planar_runner_transient.yaml
+                 --genome ${PROJECT_SOURCE_DIR}/tests/walker_analysis/data/planar_runner_transient.json
+                 --optimizer cmaes --threads 2 --evaluations 70)
+set_tests_properties(OrbitStabilizer.CmaesLowersARunningOrbitsLargestMultiplier PROPERTIES
+                     PASS_REGULAR_EXPRESSION "best max \\|multiplier\\| [0-4]\\.[0-9]+ after 70 evaluations")
