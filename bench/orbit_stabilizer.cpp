@@ -14,7 +14,8 @@
 // orbit found (Nelder-Mead) or from the orbit of the best point of the previous generations
 // (CMA-ES, whose samples of a generation are then independent and run on T threads: the same
 // result for any T). A point without an orbit scores 100 + its residual. Prints each better point
-// as it is found, then the best genes; 2 on bad usage or input (one line).
+// as it is found, then the best one's multipliers, how many points had no orbit, and its genes; 2
+// on bad usage or input (one line).
 //
 // The objectives: `max`, the largest |multiplier|; `unstable`, the sum of log |multiplier| over the
 // multipliers outside the unit circle (how fast the orbit's unstable directions grow together),
@@ -199,8 +200,9 @@ int Run(int argc, char** argv) {
   double best_max_abs = own_floquet.max_abs;
   Eigen::VectorXd best_state = start.state;
   std::vector<std::complex<double>> best_multipliers = own_floquet.multipliers;
-  int count = 0;
+  int count = 0, lost = 0;
   auto record = [&](const std::vector<double>& x, const Point& p, int at) {
+    if (!p.converged) ++lost;
     if (!p.converged || p.cost >= best) return;
     best = p.cost;
     best_u = x;
@@ -262,9 +264,10 @@ int Run(int argc, char** argv) {
       cmaes.Tell(costs, generation);
     }
   }
-  std::printf("best max |multiplier| %.4f after %d evaluations%s (objective %s %.4f; multipliers %s)\n",
+  std::printf("best max |multiplier| %.4f after %d evaluations%s (objective %s %.4f; multipliers %s; "
+              "%d points without an orbit)\n",
               best_max_abs, count, best_max_abs < 1 ? ": stable" : "", objective_name.c_str(), best,
-              Describe(best_multipliers).c_str());
+              Describe(best_multipliers).c_str(), lost);
   for (std::size_t i = 0; i < n; ++i) {
     std::printf("  %s %.10g\n", std::string(Info(genes[i]).name).c_str(), lo[i] + best_u[i] * (hi[i] - lo[i]));
   }

@@ -209,6 +209,13 @@ double Simulation::AlignedPhysicsStep() {
     s = lo + (hi - lo) * g_lo / (g_lo - g_hi);
   }
   // Not within a picometre after 12 trials: the last fraction known to end above.
+  // NOTE: when no trial ended above (lo still 0), the whole step, unaligned: a step of length 0 is
+  // ODE's abort ("stepsize must be > 0"). Measured on a stride of orbit_stabilizer's
+  // (tests/walker_analysis, "CannotBeCut"), where every fraction down to the twelfth ended below.
+  if (lo == 0) {
+    step_by(1.0);
+    return dt;
+  }
   step_by(lo);
   return lo * dt;
 }

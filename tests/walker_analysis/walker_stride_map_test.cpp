@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <thread>
 
@@ -13,6 +14,9 @@
 #include "analysis/fixed_point.hpp"
 #include "analysis/floquet.hpp"
 #include "analysis/robustness.hpp"
+#include "core/config.hpp"
+#include "core/genome.hpp"
+#include "sim/evaluate.hpp"
 #include "sim/sim_fixtures.hpp"
 #include "walker_analysis/walker_analysis.hpp"
 #include "walker_analysis/walker_stride_map.hpp"
@@ -418,6 +422,41 @@ TEST(PushPhase, PhaseZeroIsThePushAtTheSectionAndLaterPhasesAreMeasured) {
   // Out of range is refused by the library too.
   o.push_phase = 1.0;
   EXPECT_THROW(AnalyzeWalker(g, c, o), std::invalid_argument);
+}
+
+// A stride whose touchdown cannot be cut above the incline ends with an ordinary step, not ODE's
+// abort on a step of length 0 (Simulation::AlignedPhysicsStep). The points are orbit_stabilizer's
+// (CMA-ES, --step 0.15, evaluations 28 and 269), printed to the last bit: a Newton search on body
+// 938's section, for a body with its masses, springs and dampers changed, from the orbit of another.
+TEST(WalkerStrideMap, AStrideWhoseTouchdownCannotBeCutAboveTheInclineEndsWithAFullStep) {
+  const Config c = LoadConfig(testing_support::SourcePath("tests/walker_analysis/data/planar_runner_transient.yaml"));
+  const Genome own = ApplyFixedGenes(
+      LoadGenome(testing_support::SourcePath("tests/walker_analysis/data/planar_runner_transient.json"), c), c);
+  const auto map = WalkerStrideMap::FromLife(SpecFor(own, c), c.simulation, 0);
+  ASSERT_TRUE(map);
+  NewtonOptions newton;
+  newton.tolerance = WalkerAnalysisOptions{}.tolerance;
+  const auto body = [&](std::array<double, 8> v) {
+    Genome g = own;
+    const Gene genes[] = {Gene::m_h, Gene::m_l1, Gene::m_l2, Gene::m_foot, Gene::k_leg, Gene::c_leg, Gene::kappa_hip, Gene::C_hip};
+    for (std::size_t i = 0; i < 8; ++i) g[genes[i]] = v[i];
+    return map->WithBody(MakeWalkerSpec(g, c));
+  };
+  const FixedPoint start = FindFixedPoint(map->AsStrideMap(), map->base_state(), newton);
+  ASSERT_TRUE(start.converged);
+  const FixedPoint near = FindFixedPoint(body({6.640430361774972, 1.0961548922971187, 1.3999396304750433,
+                                               0.9996437372393765, 13189.604388772721, 99.55019114762392,
+                                               0.34357559092636114, 0.00016089607152912006})
+                                             .AsStrideMap(),
+                                         start.state, newton);
+  ASSERT_TRUE(near.converged) << near.failure;
+  const FixedPoint far = FindFixedPoint(body({4.9996725859474607, 1.0161145963958129, 0.93971666081003613,
+                                              0.9148049621219857, 4063.5549827343834, 199.94341626654969,
+                                              0.017639934759575121, 0.032196207525431002})
+                                            .AsStrideMap(),
+                                        near.state, newton);
+  // Before the fix the process ended in the search above; now the search ends, found or named.
+  if (!far.converged) EXPECT_FALSE(far.failure.empty());
 }
 
 }  // namespace
