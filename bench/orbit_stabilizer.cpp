@@ -20,8 +20,9 @@
 // The objectives: `max`, the largest |multiplier|; `unstable`, the sum of log |multiplier| over the
 // multipliers outside the unit circle (how fast the orbit's unstable directions grow together),
 // and log of the largest once none is outside, so that it goes on below 0 continuously. `max` sees
-// only one direction at a time: of body 938's three unstable ones (5.31, 3.19, -1.40), lowering
-// the first may raise the others.
+// one direction at a time, and on body 938 (5.31, 3.19, -1.40) it ends where three multipliers meet
+// (2.48, Nelder-Mead); `unstable` traded one against the others there (its best: 8.39 and two
+// small ones). docs/search.md has both.
 // The optimisers: NLopt's Nelder-Mead (local, sequential) or pdw's CMA-ES (evo/cmaes.hpp, IPOP
 // restarts; the coordinates are offsets from the body's genes, mapped into [0, 1] by BoundTransform).
 //
