@@ -21,8 +21,8 @@
 // multipliers outside the unit circle (how fast the orbit's unstable directions grow together),
 // and log of the largest once none is outside, so that it goes on below 0 continuously. `max` sees
 // one direction at a time, and on body 938 (5.31, 3.19, -1.40) it ends where three multipliers meet
-// (2.48, Nelder-Mead); `unstable` traded one against the others there (its best: 8.39 and two
-// small ones). docs/search.md has both.
+// (2.48, Nelder-Mead); `unstable` traded one against the others there (the sum from 3.17 to 2.53,
+// the largest from 5.31 to 8.39). docs/search.md has both.
 // The optimisers: NLopt's Nelder-Mead (local, sequential) or pdw's CMA-ES (evo/cmaes.hpp, IPOP
 // restarts; the coordinates are offsets from the body's genes, mapped into [0, 1] by BoundTransform).
 //
