@@ -57,13 +57,12 @@ using namespace pdw;
 
 constexpr Gene kShapeGenes[] = {Gene::r_foot, Gene::l_l1, Gene::l_l2, Gene::hip_len, Gene::h_foot, Gene::foot_x, Gene::slope};
 
-// One point's verdict: its cost, and its orbit when Newton found one.
+// One point's verdict: its cost, and its orbit and multipliers when Newton found one.
 struct Point {
   double cost = 0;
-  double max_abs = 0;
   bool converged = false;
   Eigen::VectorXd state;
-  std::vector<std::complex<double>> multipliers;
+  Floquet floquet;
 };
 
 // The multipliers that matter, largest first: "5.308, 3.191, -1.404, -0.117" (complex as a+bi).
@@ -91,6 +90,23 @@ double Cost(const std::vector<std::complex<double>>& multipliers, bool unstable_
   }
   if (!unstable_sum) return max_abs;
   return max_abs > 1 ? sum : std::log(max_abs);
+}
+
+// A point without an orbit: only its cost.
+Point NoOrbit(double cost) {
+  Point p;
+  p.cost = cost;
+  return p;
+}
+
+// The point of a converged orbit.
+Point OrbitPoint(const FixedPoint& fp, bool unstable_sum) {
+  Point p;
+  p.converged = true;
+  p.state = fp.state;
+  p.floquet = FloquetMultipliers(fp.jacobian);
+  p.cost = Cost(p.floquet.multipliers, unstable_sum);
+  return p;
 }
 
 int Run(int argc, char** argv) {
@@ -156,10 +172,9 @@ int Run(int argc, char** argv) {
     std::printf("no orbit from touchdown %d: %s, residual %.3g\n", base, start.failure.c_str(), start.residual);
     return 1;
   }
-  const Floquet own_floquet = FloquetMultipliers(start.jacobian);
-  double best = Cost(own_floquet.multipliers, unstable_sum);
+  Point best = OrbitPoint(start, unstable_sum);
   std::printf("the body's own orbit: max |multiplier| %.4f, objective %s %.4f (multipliers %s)\n",
-              own_floquet.max_abs, objective_name.c_str(), best, Describe(own_floquet.multipliers).c_str());
+              best.floquet.max_abs, objective_name.c_str(), best.cost, Describe(best.floquet.multipliers).c_str());
 
   std::vector<double> lo(n), hi(n), u(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -173,44 +188,25 @@ int Run(int argc, char** argv) {
   auto evaluate = [&](const std::vector<double>& x, const Eigen::VectorXd& warm) {
     Genome g = own;
     for (std::size_t i = 0; i < n; ++i) g[genes[i]] = lo[i] + x[i] * (hi[i] - lo[i]);
-    Point p;
     FixedPoint fp;
     if (shape) {
       const auto m = WalkerStrideMap::FromLife(MakeWalkerSpec(g, config), config.simulation, base);
-      if (!m) {
-        p.cost = 1e4;
-        return p;
-      }
+      if (!m) return NoOrbit(1e4);
       fp = FindFixedPoint(m->AsStrideMap(), m->base_state(), newton);
     } else {
       fp = FindFixedPoint(map->WithBody(MakeWalkerSpec(g, config)).AsStrideMap(), warm, newton);
     }
-    if (!fp.converged) {
-      p.cost = 100.0 + std::min(fp.residual, 1e3);
-      return p;
-    }
-    const Floquet f = FloquetMultipliers(fp.jacobian);
-    p.cost = Cost(f.multipliers, unstable_sum);
-    p.max_abs = f.max_abs;
-    p.converged = true;
-    p.state = fp.state;
-    p.multipliers = f.multipliers;
-    return p;
+    if (!fp.converged) return NoOrbit(100.0 + std::min(fp.residual, 1e3));
+    return OrbitPoint(fp, unstable_sum);
   };
   std::vector<double> best_u = u;
-  double best_max_abs = own_floquet.max_abs;
-  Eigen::VectorXd best_state = start.state;
-  std::vector<std::complex<double>> best_multipliers = own_floquet.multipliers;
   int count = 0, lost = 0;
   auto record = [&](const std::vector<double>& x, const Point& p, int at) {
     if (!p.converged) ++lost;
-    if (!p.converged || p.cost >= best) return;
-    best = p.cost;
+    if (!p.converged || p.cost >= best.cost) return;
+    best = p;
     best_u = x;
-    best_max_abs = p.max_abs;
-    best_state = p.state;
-    best_multipliers = p.multipliers;
-    std::printf("evaluation %d: max |multiplier| %.4f, objective %.4f\n", at, p.max_abs, p.cost);
+    std::printf("evaluation %d: max |multiplier| %.4f, objective %.4f\n", at, p.floquet.max_abs, p.cost);
     std::fflush(stdout);
   };
 
@@ -254,7 +250,7 @@ int Run(int argc, char** argv) {
         for (std::size_t i = 0; i < n; ++i) xs[k][i] = BoundTransform(u[i] + y(static_cast<Eigen::Index>(i), k));
       }
       std::vector<Point> points(static_cast<std::size_t>(lambda));
-      const Eigen::VectorXd warm = best_state;  // one warm start for the whole generation
+      const Eigen::VectorXd warm = best.state;  // one warm start for the whole generation
       ForEachIndex(lambda, threads, [&](int k) { points[static_cast<std::size_t>(k)] = evaluate(xs[k], warm); });
       std::vector<double> costs(static_cast<std::size_t>(lambda));
       for (int k = 0; k < lambda; ++k) {
@@ -267,8 +263,8 @@ int Run(int argc, char** argv) {
   }
   std::printf("best max |multiplier| %.4f after %d evaluations%s (objective %s %.4f; multipliers %s; "
               "%d points without an orbit)\n",
-              best_max_abs, count, best_max_abs < 1 ? ": stable" : "", objective_name.c_str(), best,
-              Describe(best_multipliers).c_str(), lost);
+              best.floquet.max_abs, count, best.floquet.max_abs < 1 ? ": stable" : "", objective_name.c_str(),
+              best.cost, Describe(best.floquet.multipliers).c_str(), lost);
   for (std::size_t i = 0; i < n; ++i) {
     std::printf("  %s %.10g\n", std::string(Info(genes[i]).name).c_str(), lo[i] + best_u[i] * (hi[i] - lo[i]));
   }
