@@ -82,14 +82,14 @@ std::string Describe(const std::vector<std::complex<double>>& multipliers) {
 }
 
 // The objective of an orbit's multipliers (the header comment: `max` or `unstable`).
-double Cost(const std::vector<std::complex<double>>& multipliers, bool unstable_sum) {
-  double max_abs = 0, sum = 0;
-  for (const std::complex<double>& m : multipliers) {
-    max_abs = std::max(max_abs, std::abs(m));
+double Cost(const Floquet& floquet, bool unstable_sum) {
+  if (!unstable_sum) return floquet.max_abs;
+  if (floquet.max_abs <= 1) return std::log(floquet.max_abs);
+  double sum = 0;
+  for (const std::complex<double>& m : floquet.multipliers) {
     if (std::abs(m) > 1) sum += std::log(std::abs(m));
   }
-  if (!unstable_sum) return max_abs;
-  return max_abs > 1 ? sum : std::log(max_abs);
+  return sum;
 }
 
 // A point without an orbit: only its cost.
@@ -99,13 +99,15 @@ Point NoOrbit(double cost) {
   return p;
 }
 
-// The point of a converged orbit.
+// The point of a converged orbit. Multipliers that cannot be computed (a non-finite Jacobian) are no
+// verdict: the point scores as one without an orbit, never as a stable one.
 Point OrbitPoint(const FixedPoint& fp, bool unstable_sum) {
   Point p;
+  p.floquet = FloquetMultipliers(fp.jacobian);
+  if (!std::isfinite(p.floquet.max_abs)) return NoOrbit(100);
   p.converged = true;
   p.state = fp.state;
-  p.floquet = FloquetMultipliers(fp.jacobian);
-  p.cost = Cost(p.floquet.multipliers, unstable_sum);
+  p.cost = Cost(p.floquet, unstable_sum);
   return p;
 }
 
