@@ -24,9 +24,10 @@
 // TRACE.csv gets, per run, the best certified steps so far after every budget/64 bodies:
 //   run, evaluations, best_certified_steps
 //
-// With --page, DIR (new) gets the comparison's page (reports/search_summary.hpp): per algorithm and
-// setting (the incline, or "slope evolved"), the median and spread over seeds of the best certified
-// steps against evaluations, and the success rates.
+// With --page, DIR (new) gets the comparison's page (reports/search_summary.hpp): per group (a run's
+// folder name without its seed, GroupOf, with its algorithm and the incline or "slope evolved"), the
+// median and spread over seeds of the best certified steps against evaluations, and the success
+// rates.
 //
 // Exit 0; 2 on bad usage or an unreadable run (one line on stderr naming the file).
 
@@ -53,6 +54,22 @@ namespace {
 using namespace pdw;
 
 constexpr int kCertifiedStrides = 20;  ///< the issue's "at least 20 double steps"
+
+// A run's group on the page: its folder's name without the seed at its end ("map_elites_free_3",
+// "quick_s4": "map_elites_free", "quick"), so that the seeds of one batch line are one group and
+// settings that share an algorithm and a slope rule (the free setting and the walker's world with
+// the slope free) stay apart. A name with no seed at its end is a group of its own.
+std::string GroupOf(const std::string& dir) {
+  std::string name = std::filesystem::path(dir).lexically_normal().filename().string();
+  if (name.empty()) name = std::filesystem::path(dir).lexically_normal().parent_path().filename().string();
+  std::size_t end = name.size();
+  while (end > 0 && name[end - 1] >= '0' && name[end - 1] <= '9') --end;
+  if (end == name.size() || end == 0) return name;
+  std::size_t cut = end;
+  if (cut > 0 && name[cut - 1] == 's') --cut;
+  if (cut > 0 && name[cut - 1] == '_') return name.substr(0, cut - 1);
+  return name;
+}
 
 struct Row {
   std::int64_t id = 0;
@@ -164,8 +181,8 @@ int Run(int argc, char** argv) {
     reports::SearchRunResult result;
     const GeneBounds& slope = config.genes[Index(Gene::slope)];
     result.run = dir;
-    result.group = std::string(ToString(config.evolution.algorithm)) + ", " +
-                   (slope.evolve ? std::string("slope evolved") : Csv(config.world.slope_deg) + " deg");
+    result.group = GroupOf(dir) + " (" + std::string(ToString(config.evolution.algorithm)) + ", " +
+                   (slope.evolve ? std::string("slope evolved") : Csv(config.world.slope_deg) + " deg") + ")";
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const Row& r = rows[i];
       best = std::max(best, CertifiedStepsOf(r, scale));
