@@ -23,6 +23,8 @@
 //
 // TRACE.csv gets, per run, the best certified steps so far after every budget/64 bodies:
 //   run, evaluations, best_certified_steps
+// (a run that stopped on its first certified gait, evolution.stop_certified, carried on flat to the
+// budget).
 //
 // With --page, DIR (new) gets the comparison's page (reports/search_summary.hpp): per group (a run's
 // folder name without its seed, GroupOf, with its algorithm and the incline or "slope evolved"), the
@@ -39,6 +41,8 @@
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "core/config.hpp"
 #include "core/genome.hpp"
@@ -69,6 +73,19 @@ std::string GroupOf(const std::string& dir) {
   if (cut > 0 && name[cut - 1] == 's') --cut;
   if (cut > 0 && name[cut - 1] == '_') return name.substr(0, cut - 1);
   return name;
+}
+
+// Whether the run in `dir` finished on its first certified gait (its checkpoint's stop reason).
+// A checkpoint that cannot be read says no: the run is then judged as far as it went.
+bool StoppedCertified(const std::string& dir) {
+  std::ifstream in(dir + "/" + kCheckpointFile);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object() || !j.contains("state") || !j["state"].is_object()) return false;
+  const nlohmann::json& state = j["state"];
+  const auto finished = state.find("finished");
+  const auto reason = state.find("stop_reason");
+  return finished != state.end() && finished->is_boolean() && finished->get<bool>() && reason != state.end() &&
+         reason->is_string() && reason->get<std::string>() == "certified";
 }
 
 struct Row {
@@ -203,6 +220,17 @@ int Run(int argc, char** argv) {
       const WalkerAnalysis a = AnalyzeWalker(r.genome, config, options);
       if (!IsCertified(a) || a.fixed_point.period > 2 || a.evaluation.gait.gait != r.gait) continue;
       *slot = {r.id, a.evaluation.gait.class_steps, a.fixed_point.period, a.floquet.max_abs};
+    }
+    // NOTE: a run that ended on its first certified gait (evolution.stop_certified) stopped because
+    // it had what the budget was for; its best so far could only have grown. Its trace goes on flat
+    // to the budget (a lower bound), so that the page's line of its group is not cut at the earliest
+    // such stop. An interrupted or otherwise shorter run is not extended: it is compared only on the
+    // bodies it evaluated.
+    if (StoppedCertified(dir)) {
+      for (std::int64_t k = (static_cast<std::int64_t>(rows.size()) / every + 1) * every; k <= budget; k += every) {
+        trace << dir << "," << k << "," << Csv(best) << "\n";
+        result.trace.emplace_back(k, best);
+      }
     }
     std::printf("%s,%s,%llu,%zu,%s,%lld,%d,%d,%s,%lld,%d,%d,%s,%d,%s\n", dir.c_str(),
                 std::string(ToString(config.evolution.algorithm)).c_str(),

@@ -16,7 +16,7 @@ namespace pdw::reports {
 /// One run as search_compare judged it on its first `budget` bodies.
 struct SearchRunResult {
   std::string run;                     ///< the run directory as given
-  std::string group;                   ///< "ALGORITHM, SETTING", e.g. "cmaes, free"
+  std::string group;                   ///< bench/search_compare's: "cmaes_free (cmaes, slope evolved)"
   std::int64_t evaluations = 0;        ///< bodies judged (at most the budget)
   double best_certified_steps = 0;
   std::int64_t first_walker = -1;      ///< id of the first certified walker, -1 when none
