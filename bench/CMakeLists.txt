@@ -53,3 +53,9 @@ add_test(NAME OrbitStabilizer.CmaesLowersARunningOrbitsLargestMultiplier
                  --optimizer cmaes --threads 2 --evaluations 70)
 set_tests_properties(OrbitStabilizer.CmaesLowersARunningOrbitsLargestMultiplier PROPERTIES
                      PASS_REGULAR_EXPRESSION "best max \\|multiplier\\| [0-4]\\.[0-9]+ after 70 evaluations")
+# Its check (bench/search_compare_test.sh): two copies of one short run named x_1 and x_s2, the second
+# marked as stopped on a certified gait: one page group "x", and only the second's trace carried on
+# to the budget.
+add_test(NAME SearchCompare.GroupsBySeedlessNameAndCarriesACertifiedStopToTheBudget
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_compare_test.sh $<TARGET_FILE:pdw> $<TARGET_FILE:search_compare>
+                 ${PROJECT_SOURCE_DIR})
