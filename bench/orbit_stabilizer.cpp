@@ -175,6 +175,11 @@ int Run(int argc, char** argv) {
     return 1;
   }
   Point best = OrbitPoint(start, unstable_sum);
+  // NOTE: the search needs the body's own orbit and multipliers: its state warm-starts CMA-ES.
+  if (!best.converged) {
+    std::printf("no multipliers for the orbit from touchdown %d: its Jacobian is not finite\n", base);
+    return 1;
+  }
   std::printf("the body's own orbit: max |multiplier| %.4f, objective %s %.4f (multipliers %s)\n",
               best.floquet.max_abs, objective_name.c_str(), best.cost, Describe(best.floquet.multipliers).c_str());
 
