@@ -29,7 +29,7 @@ target_compile_definitions(sim_bench PRIVATE PDW_SOURCE_DIR="${PROJECT_SOURCE_DI
 # (docs/benchmarks.md, "## Search comparison"; Makefile.experiments search-compare). A program, not
 # a timing benchmark: it reads finished run directories.
 add_executable(search_compare search_compare.cpp)
-target_link_libraries(search_compare PRIVATE pdw::reports pdw::walker_analysis pdw::evo pdw_options)
+target_link_libraries(search_compare PRIVATE pdw::reports pdw::refine pdw::walker_analysis pdw::evo pdw_options)
 
 # How stable a body's orbit can be made by its genes alone: Nelder-Mead (NLopt) on the largest
 # multiplier (docs/search.md, "A running orbit, found by Newton"). An experiment program, like
@@ -58,4 +58,10 @@ set_tests_properties(OrbitStabilizer.CmaesLowersARunningOrbitsLargestMultiplier 
 # to the budget.
 add_test(NAME SearchCompare.GroupsBySeedlessNameAndCarriesACertifiedStopToTheBudget
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_compare_test.sh $<TARGET_FILE:pdw> $<TARGET_FILE:search_compare>
+                 ${PROJECT_SOURCE_DIR})
+# And bench/search_compare_half_step_test.sh: two runs of one fixed body each, the reference walker
+# (certified at 1 and 0.5 ms) and the quick job's body 17403 (at 1 ms only), judged with and without
+# --half-step.
+add_test(NAME SearchCompare.HalfStepJudgesAtBothStepsAsTheRunsCertificate
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_compare_half_step_test.sh $<TARGET_FILE:pdw> $<TARGET_FILE:search_compare>
                  ${PROJECT_SOURCE_DIR})

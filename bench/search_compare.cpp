@@ -1,7 +1,7 @@
 // search_compare: what a batch of finished `pdw evolve` runs found within one evaluation budget
 // (docs/benchmarks.md, "## Search comparison"; `make -f Makefile.experiments search-compare`).
 //
-//   search_compare --budget N --trace TRACE.csv [--page DIR] RUN_DIR...   > runs.csv
+//   search_compare --budget N --trace TRACE.csv [--page DIR] [--half-step] RUN_DIR...   > runs.csv
 //
 // For each run it reads config.yaml, individuals.csv and generations.csv, looks only at the bodies
 // with id < N (so every algorithm is judged on the same first N bodies, whatever its generation
@@ -18,7 +18,11 @@
 // converged period-1 or period-2 fixed point with every multiplier inside the unit circle;
 // first_runner the same with class run. -1 when none. Only bodies that pass the cheap screen
 // (class, class steps, a limit-cycle period of 1 or 2 within simulation.limit_cycle_tolerance in
-// the evaluation, and not a reused result) are analysed (`analysed` counts them). wall_time is the sum of generations.csv's wall_time over the
+// the evaluation, and not a reused result) are analysed (`analysed` counts them). With --half-step
+// a first walker or runner must also be certified at half each run's world.time_step, the same orbit
+// continued there and the life keeping to it, as evolution.certify_half_step certifies in a run
+// (refine/champion_certification.hpp, CertifiedAtHalfTheStepToo): an orbit certified at one step
+// only can be the step grid's (docs/analysis.md). wall_time is the sum of generations.csv's wall_time over the
 // generations that hold those ids (unit: s; on the machine that ran them).
 //
 // TRACE.csv gets, per run, the best certified steps so far after every budget/64 bodies:
@@ -48,6 +52,7 @@
 #include "core/genome.hpp"
 #include "core/input_error.hpp"
 #include "evo/run_format.hpp"
+#include "refine/champion_certification.hpp"
 #include "reports/search_summary.hpp"
 #include "sim/evaluation.hpp"
 #include "sim/gait.hpp"
@@ -124,6 +129,7 @@ std::string Csv(double v) {
 int Run(int argc, char** argv) {
   std::int64_t budget = 0;
   std::string trace_path, page_dir;
+  bool half_step = false;
   std::vector<std::string> runs;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -133,12 +139,14 @@ int Run(int argc, char** argv) {
       trace_path = argv[++i];
     } else if (a == "--page" && i + 1 < argc) {
       page_dir = argv[++i];
+    } else if (a == "--half-step") {
+      half_step = true;
     } else {
       runs.push_back(a);
     }
   }
   if (budget <= 0 || trace_path.empty() || runs.empty()) {
-    std::fprintf(stderr, "usage: search_compare --budget N (>= 1) --trace TRACE.csv [--page DIR] RUN_DIR...\n");
+    std::fprintf(stderr, "usage: search_compare --budget N (>= 1) --trace TRACE.csv [--page DIR] [--half-step] RUN_DIR...\n");
     return 2;
   }
   // NOTE: never overwrite a file this program did not create (the trace is new or refused).
@@ -219,6 +227,10 @@ int Run(int argc, char** argv) {
       ++analysed;
       const WalkerAnalysis a = AnalyzeWalker(r.genome, config, options);
       if (!IsCertified(a) || a.fixed_point.period > 2 || a.evaluation.gait.gait != r.gait) continue;
+      if (half_step && !CertifiedAtHalfTheStepToo(r.genome, config, a,
+                                                  slot == &walker ? TargetGait::kWalk : TargetGait::kRun)) {
+        continue;
+      }
       *slot = {r.id, a.evaluation.gait.class_steps, a.fixed_point.period, a.floquet.max_abs};
     }
     // NOTE: a run that ended on its first certified gait (evolution.stop_certified) stopped because

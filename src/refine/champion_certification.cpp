@@ -77,6 +77,11 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
   if (log) log->push_back(CertificationSummary(a, target));
   const bool certified = IsCertifiedChampion(a, target);
   if (!certified || !config.evolution.certify_half_step) return certified;
+  return CertifiedAtHalfTheStepToo(genome, config, a, target, log, threads);
+}
+
+bool CertifiedAtHalfTheStepToo(const Genome& genome, const Config& config, const WalkerAnalysis& a, TargetGait target,
+                               std::vector<std::string>* log, int threads) {
   const WalkerAnalysis half = AnalyzeAtHalfTheStep(genome, config, a, CertifyingOptions(threads));
   const bool both = IsCertifiedChampion(half, target) && CertifiedAtBothSteps(a, half);
   if (log) {
@@ -87,7 +92,7 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
       if (half.fixed_point.period != a.fixed_point.period) {
         line += " at its period, but the orbit at the search's step has period " + std::to_string(a.fixed_point.period) +
                 ": not certified";
-      } else {  // the screen above passed a life of period 1 or 2 that is not this orbit's
+      } else {  // the life at half the step is not on this orbit (a life of period 1 or 2 elsewhere)
         line += " there, but its life at half the step does not keep to it (it repeats at period " +
                 std::to_string(half.evaluation.limit_cycle.period) + "): not certified";
       }

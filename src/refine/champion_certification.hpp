@@ -39,4 +39,12 @@ std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target);
 bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std::string>* log = nullptr,
                      int threads = 1);
 
+/// The second half of CertifyChampion with evolution.certify_half_step, for a body whose analysis
+/// `at_step` at config's own step is certified (IsCertifiedChampion for `target`): the orbit
+/// continued to half the step is certified there too, of the same period, and the life there keeps
+/// to it (AnalyzeAtHalfTheStep, CertifiedAtBothSteps). One line, prefixed "at half the step: ", to
+/// `log`. bench/search_compare's --half-step judges a batch's runs by it.
+bool CertifiedAtHalfTheStepToo(const Genome& genome, const Config& config, const WalkerAnalysis& at_step,
+                               TargetGait target, std::vector<std::string>* log = nullptr, int threads = 1);
+
 }  // namespace pdw

@@ -1,0 +1,51 @@
+#!/bin/bash
+# CTest SearchCompare.HalfStepJudgesAtBothStepsAsTheRunsCertificate (bench/CMakeLists.txt):
+#   search_compare_half_step_test.sh PDW SEARCH_COMPARE SOURCE_DIR
+# Two runs of one body each (every gene fixed at a genome file's values, so a run's first walker is
+# that body or nobody), judged with and without --half-step:
+# - the reference walker (configs/genomes/reference.json), certified at 1 and 0.5 ms: the first
+#   walker either way;
+# - the quick job's seed-4 body 17403 (tests/refine/data), certified at 1 ms, a life of 11 class
+#   steps at 0.5 ms: the first walker only without --half-step.
+# What it catches: --half-step ignored, judged at the run's own step, or refusing every body.
+set -eu
+pdw=$1 judge=$2 src=$(cd "$3" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# one_body_config NAME GENOME MAX_TIME R_INI P_INI THETA_INI V_INI OMEGA_INI: the body's own world
+# (configs/reference.yaml's and configs/quick.yaml's are alike but for the timer), the GA over four
+# copies of it, no certificate in the run.
+one_body_config() {
+  cat > "$tmp/$1.yaml" <<YAML
+world: {slope_deg: 5, feet: true}
+simulation: {max_time: $3}
+body: {arm_length_fraction: 0.5}
+fitness: {function: staged}
+evolution: {algorithm: ga, population: 4, generations: 1, seed: 1, base_genome: "$2"}
+genes:
+  r_ini: {fixed: $4}
+  p_ini: {fixed: $5}
+  theta_ini: {fixed: $6}
+  v_ini: {fixed: $7}
+  omega_ini: {fixed: $8}
+  slope: {fixed: 5}
+YAML
+  "$pdw" evolve --config "$tmp/$1.yaml" --out "$tmp/$1_1" --workers 1 > /dev/null
+}
+one_body_config reference "$src/configs/genomes/reference.json" 30 \
+  4.0 5.061797813153447 8.111561927764775 0.15426963809986527 -65.53700690621952
+one_body_config body17403 "$src/tests/refine/data/quick_seed4_body17403.json" 20 \
+  -1.3090342717674615 -20.0 20.078970791224528 0.7059707136467896 -120.0
+
+"$judge" --budget 4 --trace "$tmp/trace1.csv" "$tmp/reference_1" "$tmp/body17403_1" > "$tmp/one_step.csv"
+"$judge" --budget 4 --trace "$tmp/trace2.csv" --half-step "$tmp/reference_1" "$tmp/body17403_1" > "$tmp/both.csv"
+
+# Column 6 is first_walker: body 0 of the run, or -1.
+first_walker() { grep "^$tmp/$2_1," "$tmp/$1.csv" | cut -d, -f6; }
+[ "$(first_walker one_step reference)" = 0 ] || fail "the reference walker is not certified at 1 ms"
+[ "$(first_walker one_step body17403)" = 0 ] || fail "body 17403 is not certified at 1 ms"
+[ "$(first_walker both reference)" = 0 ] || fail "the reference walker is not certified at both steps"
+[ "$(first_walker both body17403)" = -1 ] || fail "body 17403 is certified at both steps"
+echo "search_compare --half-step: judged at both steps as expected"
