@@ -159,6 +159,34 @@ TEST(ChampionCertification, AHalfStepLifeOfAnotherGaitIsRefusedAsThatGait) {
   EXPECT_EQ(log[0], "at half the step: skip, 57 class steps, not a run, not certified");
 }
 
+// The first certified runner (configs/genomes/runner_planar.json, session 19; docs/search.md, "A
+// certified runner"): in its search's world (the plane, the swing foot let through) it is certified
+// as a runner at both time steps, on an orbit whose own stride is a running one, and a search for
+// walkers does not take it. Would fail were its strides read as walking, skipping or hopping (its
+// flight is 54 ms a step with the feet at most 3 mm up, against the 2.5 mm and 2% of the stride
+// that make a flight airborne), the orbit at half the step not continued from the search's, or a
+// runner certified for a walker search.
+TEST(ChampionCertification, ThePlanarRunnerIsCertifiedAtBothStepsAsARunnerOnly) {
+  Config runner = LoadConfig(testing_support::SourcePath("configs/experiments/runner_ga_planar_free_swing.yaml"));
+  const Genome body = LoadGenome(testing_support::SourcePath("configs/genomes/runner_planar.json"), runner);
+  ASSERT_TRUE(runner.evolution.certify_half_step);
+  ASSERT_EQ(runner.fitness.target_gait, TargetGait::kRun);
+  std::vector<std::string> log;
+  EXPECT_TRUE(CertifyChampion(body, runner, &log));
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_EQ(log[0].rfind("run, 20 class steps, period 1, max |multiplier| 0.522", 0), 0u) << log[0];
+  EXPECT_NE(log[0].find(", certified"), std::string::npos) << log[0];
+  EXPECT_EQ(log[1].rfind("at half the step: run, 23 class steps, period 1, max |multiplier| 0.531", 0), 0u) << log[1];
+  EXPECT_NE(log[1].find(", certified"), std::string::npos) << log[1];
+
+  const WalkerAnalysis a = CertifyingAnalysis(body, runner);
+  EXPECT_EQ(a.orbit_strides, std::vector<StrideKind>{StrideKind::kRunning});
+
+  runner.fitness.target_gait = TargetGait::kWalk;
+  log.clear();
+  EXPECT_FALSE(CertifyChampion(body, runner, &log));
+}
+
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {
   Config c = ReferenceConfig();
   Genome faller = ReferenceGenome(c);
