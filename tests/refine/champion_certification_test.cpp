@@ -174,9 +174,9 @@ TEST(ChampionCertification, ThePlanarRunnerIsCertifiedAtBothStepsAsARunnerOnly) 
   std::vector<std::string> log;
   EXPECT_TRUE(CertifyChampion(body, runner, &log));
   ASSERT_EQ(log.size(), 2u);
-  EXPECT_EQ(log[0].rfind("run, 20 class steps, period 1, max |multiplier| 0.522", 0), 0u) << log[0];
+  EXPECT_EQ(log[0].rfind("run, 20 class steps, period 1, max |multiplier| 0.5221", 0), 0u) << log[0];
   EXPECT_NE(log[0].find(", certified"), std::string::npos) << log[0];
-  EXPECT_EQ(log[1].rfind("at half the step: run, 23 class steps, period 1, max |multiplier| 0.531", 0), 0u) << log[1];
+  EXPECT_EQ(log[1].rfind("at half the step: run, 23 class steps, period 1, max |multiplier| 0.5311", 0), 0u) << log[1];
   EXPECT_NE(log[1].find(", certified"), std::string::npos) << log[1];
 
   const WalkerAnalysis a = CertifyingAnalysis(body, runner);
@@ -185,6 +185,36 @@ TEST(ChampionCertification, ThePlanarRunnerIsCertifiedAtBothStepsAsARunnerOnly) 
   runner.fitness.target_gait = TargetGait::kWalk;
   log.clear();
   EXPECT_FALSE(CertifyChampion(body, runner, &log));
+}
+
+// Section IV's last step with that runner (docs/experiments.md): its body frozen, the launch and
+// incline evolved for walking (configs/experiments/versatility_runner_planar_walking.yaml) gave
+// configs/genomes/runner_planar_walking.json, the same 17 body genes bit for bit, which is certified
+// as a walker at both steps on 6.4 degrees. Would fail were the two files different bodies, or the
+// walk not certified (or certified in a search for runners).
+TEST(ChampionCertification, TheRunnersBodyAlsoWalksCertifiedOnAnotherSlope) {
+  const Config walking =
+      LoadConfig(testing_support::SourcePath("configs/experiments/versatility_runner_planar_walking.yaml"));
+  const Config running = LoadConfig(testing_support::SourcePath("configs/experiments/runner_ga_planar_free_swing.yaml"));
+  const Genome walker = LoadGenome(testing_support::SourcePath("configs/genomes/runner_planar_walking.json"), walking);
+  const Genome runner = LoadGenome(testing_support::SourcePath("configs/genomes/runner_planar.json"), running);
+  for (std::size_t g = 0; g < kGeneCount; ++g) {
+    if (BaseGenomeFixes(static_cast<Gene>(g))) {
+      EXPECT_EQ(walker.values[g], runner.values[g]) << kGenes[g].name;
+    }
+  }
+  EXPECT_LT(walker.values[Index(Gene::slope)], runner.values[Index(Gene::slope)]);
+  ASSERT_TRUE(walking.evolution.certify_half_step);
+  ASSERT_EQ(walking.fitness.target_gait, TargetGait::kWalk);
+  std::vector<std::string> log;
+  EXPECT_TRUE(CertifyChampion(walker, walking, &log));
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_EQ(log[0].rfind("walk, 25 class steps, period 1, max |multiplier| 0.3879, certified", 0), 0u) << log[0];
+  EXPECT_EQ(log[1].rfind("at half the step: walk, 25 class steps, period 1, max |multiplier| 0.3947, certified", 0), 0u) << log[1];
+  EXPECT_NE(log[1].find(", certified"), std::string::npos) << log[1];
+  Config for_runners = walking;
+  for_runners.fitness.target_gait = TargetGait::kRun;
+  EXPECT_FALSE(CertifyChampion(walker, for_runners));
 }
 
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {
