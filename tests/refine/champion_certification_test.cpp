@@ -187,6 +187,29 @@ TEST(ChampionCertification, ThePlanarRunnerIsCertifiedAtBothStepsAsARunnerOnly) 
   EXPECT_FALSE(CertifyChampion(body, runner, &log));
 }
 
+// The strict search's runner (configs/genomes/runner_planar_strict.json): with the feet's lift
+// clearance at 2 mm a stance foot that comes back is a second landing, and this body has none; it is
+// certified as a runner there, at both steps, and is a run at the default 5 mm too. Would fail were
+// the config's lift clearance not reaching the touch detector or the stride map (the bouncing
+// runner above is a skip at 2 mm), or the orbit at half the step not continued.
+TEST(ChampionCertification, TheStrictSearchsRunnerIsCertifiedWithATwoMillimetreLiftClearance) {
+  const Config strict =
+      LoadConfig(testing_support::SourcePath("configs/experiments/runner_ga_planar_free_swing_strict.yaml"));
+  ASSERT_DOUBLE_EQ(strict.simulation.lift_clearance, 0.002);
+  const Genome body = LoadGenome(testing_support::SourcePath("configs/genomes/runner_planar_strict.json"), strict);
+  std::vector<std::string> log;
+  EXPECT_TRUE(CertifyChampion(body, strict, &log));
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_EQ(log[0].rfind("run, 34 class steps, period 1, max |multiplier| 0.8284, certified", 0), 0u) << log[0];
+  EXPECT_EQ(log[1].rfind("at half the step: run, ", 0), 0u) << log[1];
+  EXPECT_NE(log[1].find("period 1, max |multiplier| 0.9321, certified"), std::string::npos) << log[1];
+
+  const Config loose = LoadConfig(testing_support::SourcePath("configs/experiments/runner_ga_planar_free_swing.yaml"));
+  EXPECT_EQ(Evaluate(body, loose).gait.gait, GaitClass::kRun);
+  const Genome bouncer = LoadGenome(testing_support::SourcePath("configs/genomes/runner_planar.json"), strict);
+  EXPECT_EQ(Evaluate(bouncer, strict).gait.gait, GaitClass::kSkip);
+}
+
 // Section IV's last step with that runner (docs/experiments.md): its body frozen, the launch and
 // incline evolved for walking (configs/experiments/versatility_runner_planar_walking.yaml) gave
 // configs/genomes/runner_planar_walking.json, the same 17 body genes bit for bit, which is certified
