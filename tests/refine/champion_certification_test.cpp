@@ -159,6 +159,19 @@ TEST(ChampionCertification, AHalfStepLifeOfAnotherGaitIsRefusedAsThatGait) {
   EXPECT_EQ(log[0], "at half the step: skip, 57 class steps, not a run, not certified");
 }
 
+// CertifyChampion's verdict on a body its config certifies at both steps (certify_half_step), and
+// its two log lines: the one at the config's step beginning `at_step`, the one at half of it
+// `at_half` (after "at half the step: ").
+void ExpectCertifiedAtBothSteps(const Genome& body, const Config& config, const std::string& at_step,
+                                const std::string& at_half) {
+  ASSERT_TRUE(config.evolution.certify_half_step);
+  std::vector<std::string> log;
+  EXPECT_TRUE(CertifyChampion(body, config, &log));
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_EQ(log[0].rfind(at_step, 0), 0u) << log[0];
+  EXPECT_EQ(log[1].rfind("at half the step: " + at_half, 0), 0u) << log[1];
+}
+
 // The first certified runner (configs/genomes/runner_planar.json, session 19; docs/search.md, "A
 // certified runner"): in its search's world (the plane, the swing foot let through) it is certified
 // as a runner at both time steps, on an orbit whose own stride is a running one, and a search for
@@ -169,22 +182,15 @@ TEST(ChampionCertification, AHalfStepLifeOfAnotherGaitIsRefusedAsThatGait) {
 TEST(ChampionCertification, ThePlanarRunnerIsCertifiedAtBothStepsAsARunnerOnly) {
   Config runner = LoadConfig(testing_support::SourcePath("configs/experiments/runner_ga_planar_free_swing.yaml"));
   const Genome body = LoadGenome(testing_support::SourcePath("configs/genomes/runner_planar.json"), runner);
-  ASSERT_TRUE(runner.evolution.certify_half_step);
   ASSERT_EQ(runner.fitness.target_gait, TargetGait::kRun);
-  std::vector<std::string> log;
-  EXPECT_TRUE(CertifyChampion(body, runner, &log));
-  ASSERT_EQ(log.size(), 2u);
-  EXPECT_EQ(log[0].rfind("run, 20 class steps, period 1, max |multiplier| 0.5221", 0), 0u) << log[0];
-  EXPECT_NE(log[0].find(", certified"), std::string::npos) << log[0];
-  EXPECT_EQ(log[1].rfind("at half the step: run, 23 class steps, period 1, max |multiplier| 0.5311", 0), 0u) << log[1];
-  EXPECT_NE(log[1].find(", certified"), std::string::npos) << log[1];
+  ExpectCertifiedAtBothSteps(body, runner, "run, 20 class steps, period 1, max |multiplier| 0.5221, certified",
+                             "run, 23 class steps, period 1, max |multiplier| 0.5311, certified");
 
   const WalkerAnalysis a = CertifyingAnalysis(body, runner);
   EXPECT_EQ(a.orbit_strides, std::vector<StrideKind>{StrideKind::kRunning});
 
   runner.fitness.target_gait = TargetGait::kWalk;
-  log.clear();
-  EXPECT_FALSE(CertifyChampion(body, runner, &log));
+  EXPECT_FALSE(CertifyChampion(body, runner));
 }
 
 // The strict search's runner (configs/genomes/runner_planar_strict.json): with the feet's lift
@@ -197,12 +203,8 @@ TEST(ChampionCertification, TheStrictSearchsRunnerIsCertifiedWithATwoMillimetreL
       LoadConfig(testing_support::SourcePath("configs/experiments/runner_ga_planar_free_swing_strict.yaml"));
   ASSERT_DOUBLE_EQ(strict.simulation.lift_clearance, 0.002);
   const Genome body = LoadGenome(testing_support::SourcePath("configs/genomes/runner_planar_strict.json"), strict);
-  std::vector<std::string> log;
-  EXPECT_TRUE(CertifyChampion(body, strict, &log));
-  ASSERT_EQ(log.size(), 2u);
-  EXPECT_EQ(log[0].rfind("run, 34 class steps, period 1, max |multiplier| 0.8284, certified", 0), 0u) << log[0];
-  EXPECT_EQ(log[1].rfind("at half the step: run, ", 0), 0u) << log[1];
-  EXPECT_NE(log[1].find("period 1, max |multiplier| 0.9321, certified"), std::string::npos) << log[1];
+  ExpectCertifiedAtBothSteps(body, strict, "run, 34 class steps, period 1, max |multiplier| 0.8284, certified",
+                             "run, 36 class steps, period 1, max |multiplier| 0.9321, certified");
 
   const Config loose = LoadConfig(testing_support::SourcePath("configs/experiments/runner_ga_planar_free_swing.yaml"));
   EXPECT_EQ(Evaluate(body, loose).gait.gait, GaitClass::kRun);
@@ -227,14 +229,9 @@ TEST(ChampionCertification, TheRunnersBodyAlsoWalksCertifiedOnAnotherSlope) {
     }
   }
   EXPECT_LT(walker.values[Index(Gene::slope)], runner.values[Index(Gene::slope)]);
-  ASSERT_TRUE(walking.evolution.certify_half_step);
   ASSERT_EQ(walking.fitness.target_gait, TargetGait::kWalk);
-  std::vector<std::string> log;
-  EXPECT_TRUE(CertifyChampion(walker, walking, &log));
-  ASSERT_EQ(log.size(), 2u);
-  EXPECT_EQ(log[0].rfind("walk, 25 class steps, period 1, max |multiplier| 0.3879, certified", 0), 0u) << log[0];
-  EXPECT_EQ(log[1].rfind("at half the step: walk, 25 class steps, period 1, max |multiplier| 0.3947, certified", 0), 0u) << log[1];
-  EXPECT_NE(log[1].find(", certified"), std::string::npos) << log[1];
+  ExpectCertifiedAtBothSteps(walker, walking, "walk, 25 class steps, period 1, max |multiplier| 0.3879, certified",
+                             "walk, 25 class steps, period 1, max |multiplier| 0.3947, certified");
   Config for_runners = walking;
   for_runners.fitness.target_gait = TargetGait::kRun;
   EXPECT_FALSE(CertifyChampion(walker, for_runners));
