@@ -1,7 +1,7 @@
 // search_compare: what a batch of finished `pdw evolve` runs found within one evaluation budget
 // (docs/benchmarks.md, "## Search comparison"; `make -f Makefile.experiments search-compare`).
 //
-//   search_compare --budget N --trace TRACE.csv [--page DIR] [--half-step] RUN_DIR...   > runs.csv
+//   search_compare --budget N --trace TRACE.csv [--page DIR] [--half-step] [--gait walk|run] RUN_DIR...   > runs.csv
 //
 // For each run it reads config.yaml, individuals.csv and generations.csv, looks only at the bodies
 // with id < N (so every algorithm is judged on the same first N bodies, whatever its generation
@@ -22,8 +22,10 @@
 // a first walker or runner must also be certified at half each run's world.time_step, the same orbit
 // continued there and the life keeping to it, as evolution.certify_half_step certifies in a run
 // (refine/champion_certification.hpp, CertifiedAtHalfTheStepToo): an orbit certified at one step
-// only can be the step grid's (docs/analysis.md). wall_time is the sum of generations.csv's wall_time over the
-// generations that hold those ids (unit: s; on the machine that ran them).
+// only can be the step grid's (docs/analysis.md). With --gait walk (run) only walkers (runners) are
+// analysed, and the other gait's columns stay -1: a runner search's runs hold hundreds of screened
+// walkers, each an analysis of seconds. wall_time is the sum of generations.csv's wall_time over
+// the generations that hold those ids (unit: s; on the machine that ran them).
 //
 // TRACE.csv gets, per run, the best certified steps so far after every budget/64 bodies:
 //   run, evaluations, best_certified_steps
@@ -130,6 +132,7 @@ int Run(int argc, char** argv) {
   std::int64_t budget = 0;
   std::string trace_path, page_dir;
   bool half_step = false;
+  bool judge_walkers = true, judge_runners = true;
   std::vector<std::string> runs;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -141,12 +144,20 @@ int Run(int argc, char** argv) {
       page_dir = argv[++i];
     } else if (a == "--half-step") {
       half_step = true;
+    } else if (a == "--gait" && i + 1 < argc) {
+      const std::string gait = argv[++i];
+      if (gait != "walk" && gait != "run") {
+        std::fprintf(stderr, "search_compare: --gait %s: valid: walk, run\n", gait.c_str());
+        return 2;
+      }
+      judge_walkers = gait == "walk";
+      judge_runners = gait == "run";
     } else {
       runs.push_back(a);
     }
   }
   if (budget <= 0 || trace_path.empty() || runs.empty()) {
-    std::fprintf(stderr, "usage: search_compare --budget N (>= 1) --trace TRACE.csv [--page DIR] [--half-step] RUN_DIR...\n");
+    std::fprintf(stderr, "usage: search_compare --budget N (>= 1) --trace TRACE.csv [--page DIR] [--half-step] [--gait walk|run] RUN_DIR...\n");
     return 2;
   }
   // NOTE: never overwrite a file this program did not create (the trace is new or refused).
@@ -215,7 +226,9 @@ int Run(int argc, char** argv) {
         trace << dir << "," << i + 1 << "," << Csv(best) << "\n";
         result.trace.emplace_back(static_cast<std::int64_t>(i) + 1, best);
       }
-      Found* slot = r.gait == GaitClass::kWalk ? &walker : r.gait == GaitClass::kRun ? &runner : nullptr;
+      Found* slot = r.gait == GaitClass::kWalk && judge_walkers  ? &walker
+                    : r.gait == GaitClass::kRun && judge_runners ? &runner
+                                                                 : nullptr;
       // NOTE: the screen. A reused row's genome was judged at an earlier id (a GA survivor, a
       // duplicate), so it cannot be the first; and a gait whose own return error in the evolution
       // exceeds simulation.limit_cycle_tolerance is not on a cycle Newton could converge to. Each

@@ -7,7 +7,8 @@
 #   walker either way;
 # - the quick job's seed-4 body 17403 (tests/refine/data), certified at 1 ms, a life of 11 class
 #   steps at 0.5 ms: the first walker only without --half-step.
-# What it catches: --half-step ignored, judged at the run's own step, or refusing every body.
+# What it catches: --half-step ignored, judged at the run's own step, or refusing every body; and
+# --gait ignored, judging the other gait, or taking an unknown one.
 set -eu
 pdw=$1 judge=$2 src=$(cd "$3" && pwd)
 tmp=$(mktemp -d)
@@ -48,4 +49,14 @@ first_walker() { grep "^$tmp/$2_1," "$tmp/$1.csv" | cut -d, -f6; }
 [ "$(first_walker one_step body17403)" = 0 ] || fail "body 17403 is not certified at 1 ms"
 [ "$(first_walker both reference)" = 0 ] || fail "the reference walker is not certified at both steps"
 [ "$(first_walker both body17403)" = -1 ] || fail "body 17403 is certified at both steps"
-echo "search_compare --half-step: judged at both steps as expected"
+
+# --gait: only that gait is judged; the other's columns stay -1 and nothing of it is analysed
+# (column 14, analysed). An unknown gait is bad usage.
+"$judge" --budget 4 --trace "$tmp/trace3.csv" --gait run "$tmp/reference_1" > "$tmp/runners.csv"
+[ "$(first_walker runners reference)" = -1 ] || fail "--gait run judged a walker"
+[ "$(grep "^$tmp/reference_1," "$tmp/runners.csv" | cut -d, -f14)" = 0 ] || fail "--gait run analysed a walker"
+"$judge" --budget 4 --trace "$tmp/trace4.csv" --gait walk "$tmp/reference_1" > "$tmp/walkers.csv"
+[ "$(first_walker walkers reference)" = 0 ] || fail "--gait walk did not judge the walker"
+rc=0; "$judge" --budget 4 --trace "$tmp/trace5.csv" --gait hop "$tmp/reference_1" > /dev/null 2>&1 || rc=$?
+[ "$rc" = 2 ] || fail "--gait hop is not refused with exit code 2 (got $rc)"
+echo "search_compare --half-step and --gait: judged as expected"
