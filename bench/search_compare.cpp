@@ -14,15 +14,18 @@
 // best_certified_steps is the highest `certified_steps` fitness (sim/evaluation.hpp, CertifiedSteps:
 // class steps / (1 + return error / fitness.certified_scale)) among those bodies, whatever fitness
 // the run evolved with. first_walker is the first id that is a *certified walker*: gait class walk,
-// at least 20 class steps, and `pdw analyze`'s analysis (AnalyzeWalker, no robustness) finds a
+// at least 20 class steps, and the runs' own certifying analysis (refine/champion_certification.hpp,
+// CertifyingAnalysis: `pdw analyze` without robustness, Newton on periods 1 and 2 only) finds a
 // converged period-1 or period-2 fixed point with every multiplier inside the unit circle;
-// first_runner the same with class run. -1 when none. Only bodies that pass the cheap screen
-// (class, class steps, a limit-cycle period of 1 or 2 within simulation.limit_cycle_tolerance in
-// the evaluation, and not a reused result) are analysed (`analysed` counts them). With --half-step
-// a first walker or runner must also be certified at half each run's world.time_step, the same orbit
-// continued there and the life keeping to it, as evolution.certify_half_step certifies in a run
-// (refine/champion_certification.hpp, CertifiedAtHalfTheStepToo): an orbit certified at one step
-// only can be the step grid's (docs/analysis.md). With --gait walk (run) only walkers (runners) are
+// first_runner the same with class run. -1 when none. NOTE: before session 19 the judge used
+// AnalyzeWalker's periods 1, 2 and 4, whose period-4 tries were most of its time and could take a
+// period-4 orbit for a candidate's verdict where the run's certificate looks at 1 and 2 alone.
+// Only bodies that pass the cheap screen (class, class steps, a limit-cycle period of 1 or 2 within
+// simulation.limit_cycle_tolerance in the evaluation, and not a reused result) are analysed
+// (`analysed` counts them). With --half-step a first walker or runner must also be certified at half
+// each run's world.time_step, the same orbit continued there and the life keeping to it, as
+// evolution.certify_half_step certifies in a run (CertifiedAtHalfTheStepToo): an orbit certified at
+// one step only can be the step grid's (docs/analysis.md). With --gait walk (run) only walkers (runners) are
 // analysed, and the other gait's columns stay -1: a runner search's runs hold hundreds of screened
 // walkers, each an analysis of seconds. wall_time is the sum of generations.csv's wall_time over
 // the generations that hold those ids (unit: s; on the machine that ran them).
@@ -212,8 +215,6 @@ int Run(int argc, char** argv) {
     double best = 0;
     Found walker, runner;
     int analysed = 0;
-    WalkerAnalysisOptions options;
-    options.robustness = false;
     reports::SearchRunResult result;
     const GeneBounds& slope = config.genes[Index(Gene::slope)];
     result.run = dir;
@@ -238,7 +239,7 @@ int Run(int argc, char** argv) {
         continue;
       }
       ++analysed;
-      const WalkerAnalysis a = AnalyzeWalker(r.genome, config, options);
+      const WalkerAnalysis a = CertifyingAnalysis(r.genome, config);
       if (!IsCertified(a) || a.fixed_point.period > 2 || a.evaluation.gait.gait != r.gait) continue;
       if (half_step && !CertifiedAtHalfTheStepToo(r.genome, config, a,
                                                   slot == &walker ? TargetGait::kWalk : TargetGait::kRun)) {
