@@ -56,6 +56,7 @@
 #include "core/config.hpp"
 #include "core/genome.hpp"
 #include "core/input_error.hpp"
+#include "evo/evolution.hpp"
 #include "evo/run_format.hpp"
 #include "refine/champion_certification.hpp"
 #include "reports/search_summary.hpp"
@@ -66,8 +67,6 @@
 namespace {
 
 using namespace pdw;
-
-constexpr int kCertifiedStrides = 20;  ///< the issue's "at least 20 double steps"
 
 // A run's group on the page: its folder's name without the seed at its end ("map_elites_free_3",
 // "quick_s4": "map_elites_free", "quick"), so that the seeds of one batch line are one group and
@@ -234,17 +233,16 @@ int Run(int argc, char** argv) {
       // duplicate), so it cannot be the first; and a gait whose own return error in the evolution
       // exceeds simulation.limit_cycle_tolerance is not on a cycle Newton could converge to. Each
       // analysis costs tens of strides, and a GA run holds thousands of copies of its walker.
-      if (!slot || slot->id >= 0 || r.reused || r.class_steps < kCertifiedStrides || (r.period != 1 && r.period != 2) ||
+      if (!slot || slot->id >= 0 || r.reused || r.class_steps < kCertifiedMinClassSteps || (r.period != 1 && r.period != 2) ||
           !(r.error <= config.simulation.limit_cycle_tolerance)) {
         continue;
       }
       ++analysed;
+      // The run's own certificate for this gait (refine/champion_certification.hpp), at one step or both.
+      const TargetGait target = slot == &walker ? TargetGait::kWalk : TargetGait::kRun;
       const WalkerAnalysis a = CertifyingAnalysis(r.genome, config);
-      if (!IsCertified(a) || a.fixed_point.period > 2 || a.evaluation.gait.gait != r.gait) continue;
-      if (half_step && !CertifiedAtHalfTheStepToo(r.genome, config, a,
-                                                  slot == &walker ? TargetGait::kWalk : TargetGait::kRun)) {
-        continue;
-      }
+      if (!IsCertifiedChampion(a, target)) continue;
+      if (half_step && !CertifiedAtHalfTheStepToo(r.genome, config, a, target)) continue;
       *slot = {r.id, a.evaluation.gait.class_steps, a.fixed_point.period, a.floquet.max_abs};
     }
     // NOTE: a run that ended on its first certified gait (evolution.stop_certified) stopped because
