@@ -61,7 +61,7 @@ add_test(NAME SearchCompare.GroupsBySeedlessNameAndCarriesACertifiedStopToTheBud
                  ${PROJECT_SOURCE_DIR})
 # And bench/search_compare_half_step_test.sh: two runs of one fixed body each, the reference walker
 # (certified at 1 and 0.5 ms) and the quick job's body 17403 (at 1 ms only), judged with and without
-# --half-step, and with --gait run and walk.
+# --half-step, with --gait run and walk, and a run of three bodies judged on one thread and on three.
 add_test(NAME SearchCompare.HalfStepJudgesAtBothStepsAsTheRunsCertificate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_compare_half_step_test.sh $<TARGET_FILE:pdw> $<TARGET_FILE:search_compare>
                  ${PROJECT_SOURCE_DIR})

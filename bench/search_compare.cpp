@@ -1,7 +1,7 @@
 // search_compare: what a batch of finished `pdw evolve` runs found within one evaluation budget
 // (docs/benchmarks.md, "## Search comparison"; `make -f Makefile.experiments search-compare`).
 //
-//   search_compare --budget N --trace TRACE.csv [--page DIR] [--half-step] [--gait walk|run] RUN_DIR...   > runs.csv
+//   search_compare --budget N --trace TRACE.csv [--page DIR] [--half-step] [--gait walk|run] [--workers W] RUN_DIR...   > runs.csv
 //
 // For each run it reads config.yaml, individuals.csv and generations.csv, looks only at the bodies
 // with id < N (so every algorithm is judged on the same first N bodies, whatever its generation
@@ -30,6 +30,11 @@
 // walkers, each an analysis of seconds. wall_time is the sum of generations.csv's wall_time over
 // the generations that hold those ids (unit: s; on the machine that ran them).
 //
+// --workers W (default 1) analyses W screened candidates of a gait at once, on W threads, in id
+// order; the first certified of them is the gait's answer, exactly as one at a time would find it,
+// and `analysed` counts what one at a time would have analysed (up to and including that one), so
+// the output is the same bytes for any W.
+//
 // TRACE.csv gets, per run, the best certified steps so far after every budget/64 bodies:
 //   run, evaluations, best_certified_steps
 // (a run that stopped on its first certified gait, evolution.stop_certified, carried on flat to the
@@ -42,10 +47,12 @@
 //
 // Exit 0; 2 on bad usage or an unreadable run (one line on stderr naming the file).
 
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -58,6 +65,7 @@
 #include "core/input_error.hpp"
 #include "evo/evolution.hpp"
 #include "evo/run_format.hpp"
+#include "evo/trial_batch.hpp"
 #include "refine/champion_certification.hpp"
 #include "reports/search_summary.hpp"
 #include "sim/evaluation.hpp"
@@ -114,6 +122,46 @@ struct Found {
   double max_multiplier = 0;
 };
 
+/// One candidate's verdict, as the bytes a trial returns (evo/trial_batch.hpp).
+struct Verdict {
+  bool certified = false;
+  int steps = 0, period = 0;
+  double max_multiplier = 0;
+};
+
+/// The first certified of `candidates` (rows' indices, in id order) for `target`, analysed
+/// `workers` at a time; adds to `analysed` the candidates one at a time would have analysed.
+Found FirstCertified(const std::vector<Row>& rows, const std::vector<std::size_t>& candidates, TargetGait target,
+                     const Config& config, bool half_step, int workers, int& analysed) {
+  // The run's own certificate for this gait (refine/champion_certification.hpp), at one step or both.
+  const TrialFunction judge = [&](int k) {
+    const Genome& genome = rows[candidates[static_cast<std::size_t>(k)]].genome;
+    const WalkerAnalysis a = CertifyingAnalysis(genome, config);
+    Verdict v;
+    v.certified = IsCertifiedChampion(a, target) && (!half_step || CertifiedAtHalfTheStepToo(genome, config, a, target));
+    v.steps = a.evaluation.gait.class_steps;
+    v.period = a.fixed_point.period;
+    v.max_multiplier = a.floquet.max_abs;
+    std::string out(sizeof v, '\0');
+    std::memcpy(out.data(), &v, sizeof v);
+    return out;
+  };
+  const std::atomic<bool> never{false};
+  const int count = static_cast<int>(candidates.size());
+  for (int first = 0; first < count; first += workers) {
+    const int n = std::min(workers, count - first);
+    std::vector<std::string> out(static_cast<std::size_t>(n));
+    RunTrialsOnThreads(judge, first, n, workers, out, never);
+    for (int k = 0; k < n; ++k) {
+      ++analysed;
+      Verdict v;
+      std::memcpy(&v, out[static_cast<std::size_t>(k)].data(), sizeof v);
+      if (v.certified) return {rows[candidates[static_cast<std::size_t>(first + k)]].id, v.steps, v.period, v.max_multiplier};
+    }
+  }
+  return {};
+}
+
 /// The `certified_steps` fitness of a row, through the one definition (sim/evaluation.cpp).
 double CertifiedStepsOf(const Row& r, double scale) {
   Evaluation e;
@@ -135,6 +183,7 @@ int Run(int argc, char** argv) {
   std::string trace_path, page_dir;
   bool half_step = false;
   bool judge_walkers = true, judge_runners = true;
+  int workers = 1;
   std::vector<std::string> runs;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -154,12 +203,21 @@ int Run(int argc, char** argv) {
       }
       judge_walkers = gait == "walk";
       judge_runners = gait == "run";
+    } else if (a == "--workers" && i + 1 < argc) {
+      const std::string w = argv[++i];
+      char* end = nullptr;
+      const long n = std::strtol(w.c_str(), &end, 10);
+      if (w.empty() || *end != '\0' || n < 1 || n > 1024) {
+        std::fprintf(stderr, "search_compare: --workers %s: valid: an integer from 1 to 1024\n", w.c_str());
+        return 2;
+      }
+      workers = static_cast<int>(n);
     } else {
       runs.push_back(a);
     }
   }
   if (budget <= 0 || trace_path.empty() || runs.empty()) {
-    std::fprintf(stderr, "usage: search_compare --budget N (>= 1) --trace TRACE.csv [--page DIR] [--half-step] [--gait walk|run] RUN_DIR...\n");
+    std::fprintf(stderr, "usage: search_compare --budget N (>= 1) --trace TRACE.csv [--page DIR] [--half-step] [--gait walk|run] [--workers W] RUN_DIR...\n");
     return 2;
   }
   // NOTE: never overwrite a file this program did not create (the trace is new or refused).
@@ -212,8 +270,7 @@ int Run(int argc, char** argv) {
     const double scale = config.fitness.certified_scale;
     const std::int64_t every = std::max<std::int64_t>(1, budget / 64);
     double best = 0;
-    Found walker, runner;
-    int analysed = 0;
+    std::vector<std::size_t> walker_candidates, runner_candidates;
     reports::SearchRunResult result;
     const GeneBounds& slope = config.genes[Index(Gene::slope)];
     result.run = dir;
@@ -226,25 +283,22 @@ int Run(int argc, char** argv) {
         trace << dir << "," << i + 1 << "," << Csv(best) << "\n";
         result.trace.emplace_back(static_cast<std::int64_t>(i) + 1, best);
       }
-      Found* slot = r.gait == GaitClass::kWalk && judge_walkers  ? &walker
-                    : r.gait == GaitClass::kRun && judge_runners ? &runner
-                                                                 : nullptr;
+      std::vector<std::size_t>* candidates = r.gait == GaitClass::kWalk && judge_walkers  ? &walker_candidates
+                                             : r.gait == GaitClass::kRun && judge_runners ? &runner_candidates
+                                                                                          : nullptr;
       // NOTE: the screen. A reused row's genome was judged at an earlier id (a GA survivor, a
       // duplicate), so it cannot be the first; and a gait whose own return error in the evolution
       // exceeds simulation.limit_cycle_tolerance is not on a cycle Newton could converge to. Each
       // analysis costs tens of strides, and a GA run holds thousands of copies of its walker.
-      if (!slot || slot->id >= 0 || r.reused || r.class_steps < kCertifiedMinClassSteps || (r.period != 1 && r.period != 2) ||
+      if (!candidates || r.reused || r.class_steps < kCertifiedMinClassSteps || (r.period != 1 && r.period != 2) ||
           !(r.error <= config.simulation.limit_cycle_tolerance)) {
         continue;
       }
-      ++analysed;
-      // The run's own certificate for this gait (refine/champion_certification.hpp), at one step or both.
-      const TargetGait target = slot == &walker ? TargetGait::kWalk : TargetGait::kRun;
-      const WalkerAnalysis a = CertifyingAnalysis(r.genome, config);
-      if (!IsCertifiedChampion(a, target)) continue;
-      if (half_step && !CertifiedAtHalfTheStepToo(r.genome, config, a, target)) continue;
-      *slot = {r.id, a.evaluation.gait.class_steps, a.fixed_point.period, a.floquet.max_abs};
+      candidates->push_back(i);
     }
+    int analysed = 0;
+    const Found walker = FirstCertified(rows, walker_candidates, TargetGait::kWalk, config, half_step, workers, analysed);
+    const Found runner = FirstCertified(rows, runner_candidates, TargetGait::kRun, config, half_step, workers, analysed);
     // NOTE: a run that ended on its first certified gait (evolution.stop_certified) stopped because
     // it had what the budget was for; its best so far could only have grown. Its trace goes on flat
     // to the budget (a lower bound), so that the page's line of its group is not cut at the earliest

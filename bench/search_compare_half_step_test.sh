@@ -8,7 +8,11 @@
 # - the quick job's seed-4 body 17403 (tests/refine/data), certified at 1 ms, a life of 11 class
 #   steps at 0.5 ms: the first walker only without --half-step.
 # What it catches: --half-step ignored, judged at the run's own step, or refusing every body; and
-# --gait ignored, judging the other gait, or taking an unknown one.
+# --gait ignored, judging the other gait, or taking an unknown one. Then --workers: a run whose
+# first candidates are 17403, the reference walker and 17403 again, judged with --half-step on one
+# thread and on three (all three analysed at once): the same bytes, first walker the reference at id
+# 1 and two bodies analysed; catches a chunk's candidates taken out of id order, or counted whole,
+# and a bad --workers accepted.
 set -eu
 pdw=$1 judge=$2 src=$(cd "$3" && pwd)
 tmp=$(mktemp -d)
@@ -59,4 +63,31 @@ first_walker() { grep "^$tmp/$2_1," "$tmp/$1.csv" | cut -d, -f6; }
 [ "$(first_walker walkers reference)" = 0 ] || fail "--gait walk did not judge the walker"
 rc=0; "$judge" --budget 4 --trace "$tmp/trace5.csv" --gait hop "$tmp/reference_1" > /dev/null 2>&1 || rc=$?
 [ "$rc" = 2 ] || fail "--gait hop is not refused with exit code 2 (got $rc)"
-echo "search_compare --half-step and --gait: judged as expected"
+
+# The merged run: body 17403's run's config (20 s) with every gene but the slope (5 degrees in both)
+# free, so that each row's own genes are simulated; its rows 0 of body 17403, 1 of the reference
+# walker and 2 of body 17403 again, none marked reused.
+merged="$tmp/merged_1"
+mkdir "$merged"
+cp "$tmp/body17403_1/generations.csv" "$merged/"
+sed -e '/^  slope:/!s/fixed: [^}]*}/evolve: true}/' "$tmp/body17403_1/config.yaml" > "$merged/config.yaml"
+awk -F, -v OFS=, -v ref="$tmp/reference_1/individuals.csv" '
+  NR == 1 { for (c = 1; c <= NF; ++c) { if ($c == "id") id = c; if ($c == "reused") re = c }
+            print; getline r < ref; getline r < ref; next }
+  NR == 2 { row = $0 }
+  END { n = split(row, a, ","); split(r, b, ",")
+        a[re] = 0; b[re] = 0
+        for (k = 0; k < 3; ++k) {
+          for (c = 1; c <= n; ++c) f[c] = (k == 1 ? b[c] : a[c])
+          f[id] = k; out = f[1]; for (c = 2; c <= n; ++c) out = out OFS f[c]; print out } }
+' "$tmp/body17403_1/individuals.csv" > "$merged/individuals.csv"
+"$judge" --budget 3 --trace "$tmp/trace6.csv" --half-step --workers 1 "$merged" > "$tmp/w1.csv"
+"$judge" --budget 3 --trace "$tmp/trace7.csv" --half-step --workers 3 "$merged" > "$tmp/w3.csv"
+cmp -s "$tmp/w1.csv" "$tmp/w3.csv" || fail "--workers 3 wrote another runs.csv than --workers 1"
+cmp -s "$tmp/trace6.csv" "$tmp/trace7.csv" || fail "--workers 3 wrote another trace than --workers 1"
+row=$(grep "^$merged," "$tmp/w3.csv")
+[ "$(echo "$row" | cut -d, -f6)" = 1 ] || fail "the merged run's first walker is not the reference walker at id 1: $row"
+[ "$(echo "$row" | cut -d, -f14)" = 2 ] || fail "the merged run did not analyse exactly two bodies: $row"
+rc=0; "$judge" --budget 3 --trace "$tmp/trace8.csv" --workers 0 "$merged" > /dev/null 2>&1 || rc=$?
+[ "$rc" = 2 ] || fail "--workers 0 is not refused with exit code 2 (got $rc)"
+echo "search_compare --half-step, --gait and --workers: judged as expected"
