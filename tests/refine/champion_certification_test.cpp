@@ -237,6 +237,22 @@ TEST(ChampionCertification, TheRunnersBodyAlsoWalksCertifiedOnAnotherSlope) {
   EXPECT_FALSE(CertifyChampion(walker, for_runners));
 }
 
+// The walker of the paper's own setting (configs/genomes/paper_walker.json, session 20; docs/benchmarks.md,
+// "The GA on the staged fitness in Table I's world"): Table I's genes and ranges, a resting start
+// on 25 degrees, found by the paper's GA on the staged fitness. Its config evolves neither the
+// launch speed nor the slope, and it is certified as a walker at both steps. Would fail were the
+// paper setting's start not at rest, the body's orbit lost (a change to the contact, the body or
+// the section), or the orbit at half the step not continued.
+TEST(ChampionCertification, ThePaperSettingsWalkerIsCertifiedAtBothStepsFromRestOnTwentyFiveDegrees) {
+  const Config paper = LoadConfig(testing_support::SourcePath("configs/experiments/search_ga-staged_paper.yaml"));
+  for (const Gene g : {Gene::v_ini, Gene::omega_ini, Gene::slope}) EXPECT_FALSE(paper.genes[Index(g)].evolve);
+  ASSERT_DOUBLE_EQ(paper.world.slope_deg, 25);
+  const Genome body = LoadGenome(testing_support::SourcePath("configs/genomes/paper_walker.json"), paper);
+  EXPECT_EQ(ApplyFixedGenes(body, paper).values[Index(Gene::v_ini)], 0);
+  ExpectCertifiedAtBothSteps(body, paper, "walk, 30 class steps, period 1, max |multiplier| 0.7123, certified",
+                             "walk, 30 class steps, period 1, max |multiplier| 0.7719, certified");
+}
+
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {
   Config c = ReferenceConfig();
   Genome faller = ReferenceGenome(c);
