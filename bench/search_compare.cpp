@@ -47,12 +47,11 @@
 //
 // Exit 0; 2 on bad usage or an unreadable run (one line on stderr naming the file).
 
-#include <atomic>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -65,11 +64,11 @@
 #include "core/input_error.hpp"
 #include "evo/evolution.hpp"
 #include "evo/run_format.hpp"
-#include "evo/trial_batch.hpp"
 #include "refine/champion_certification.hpp"
 #include "reports/search_summary.hpp"
 #include "sim/evaluation.hpp"
 #include "sim/gait.hpp"
+#include "util/parallel_indices.hpp"
 #include "walker_analysis/walker_analysis.hpp"
 
 namespace {
@@ -122,7 +121,7 @@ struct Found {
   double max_multiplier = 0;
 };
 
-/// One candidate's verdict, as the bytes a trial returns (evo/trial_batch.hpp).
+/// One candidate's verdict.
 struct Verdict {
   bool certified = false;
   int steps = 0, period = 0;
@@ -134,29 +133,20 @@ struct Verdict {
 Found FirstCertified(const std::vector<Row>& rows, const std::vector<std::size_t>& candidates, TargetGait target,
                      const Config& config, bool half_step, int workers, int& analysed) {
   // The run's own certificate for this gait (refine/champion_certification.hpp), at one step or both.
-  const TrialFunction judge = [&](int k) {
-    const Genome& genome = rows[candidates[static_cast<std::size_t>(k)]].genome;
+  const auto judge = [&](std::size_t c) {
+    const Genome& genome = rows[c].genome;
     const WalkerAnalysis a = CertifyingAnalysis(genome, config);
-    Verdict v;
-    v.certified = IsCertifiedChampion(a, target) && (!half_step || CertifiedAtHalfTheStepToo(genome, config, a, target));
-    v.steps = a.evaluation.gait.class_steps;
-    v.period = a.fixed_point.period;
-    v.max_multiplier = a.floquet.max_abs;
-    std::string out(sizeof v, '\0');
-    std::memcpy(out.data(), &v, sizeof v);
-    return out;
+    return Verdict{IsCertifiedChampion(a, target) && (!half_step || CertifiedAtHalfTheStepToo(genome, config, a, target)),
+                   a.evaluation.gait.class_steps, a.fixed_point.period, a.floquet.max_abs};
   };
-  const std::atomic<bool> never{false};
-  const int count = static_cast<int>(candidates.size());
-  for (int first = 0; first < count; first += workers) {
-    const int n = std::min(workers, count - first);
-    std::vector<std::string> out(static_cast<std::size_t>(n));
-    RunTrialsOnThreads(judge, first, n, workers, out, never);
-    for (int k = 0; k < n; ++k) {
+  std::vector<Verdict> verdicts(static_cast<std::size_t>(workers));
+  for (std::size_t first = 0; first < candidates.size(); first += static_cast<std::size_t>(workers)) {
+    const std::size_t n = std::min(static_cast<std::size_t>(workers), candidates.size() - first);
+    ForEachIndex(static_cast<int>(n), workers, [&](int k) { verdicts[static_cast<std::size_t>(k)] = judge(candidates[first + static_cast<std::size_t>(k)]); });
+    for (std::size_t k = 0; k < n; ++k) {
       ++analysed;
-      Verdict v;
-      std::memcpy(&v, out[static_cast<std::size_t>(k)].data(), sizeof v);
-      if (v.certified) return {rows[candidates[static_cast<std::size_t>(first + k)]].id, v.steps, v.period, v.max_multiplier};
+      const Verdict& v = verdicts[k];
+      if (v.certified) return {rows[candidates[first + k]].id, v.steps, v.period, v.max_multiplier};
     }
   }
   return {};

@@ -2,7 +2,8 @@
 // Independent pieces of one job on a few threads of this process: the 2n stride returns of a
 // finite-difference Jacobian, the samples of a fraction estimate (pdw::analysis), the trials of a
 // batch (pdw::evo, RunTrialsOnThreads in evo/trial_batch.hpp; a generation's bodies still have
-// ThreadBackend's own loop, which also reuses identical genomes). Each index writes its own
+// ThreadBackend's own loop, which also reuses identical genomes), a batch judge's candidates
+// (bench/search_compare). Each index writes its own
 // slot, so what the caller assembles is the same bits for any number of threads. Header-only:
 // pdw::analysis links no other pdw library.
 
