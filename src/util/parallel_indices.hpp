@@ -3,9 +3,8 @@
 // finite-difference Jacobian, the samples of a fraction estimate (pdw::analysis), the trials of a
 // batch (pdw::evo, RunTrialsOnThreads in evo/trial_batch.hpp; a generation's bodies still have
 // ThreadBackend's own loop, which also reuses identical genomes), a batch judge's candidates
-// (bench/search_compare). Each index writes its own
-// slot, so what the caller assembles is the same bits for any number of threads. Header-only:
-// pdw::analysis links no other pdw library.
+// (bench/search_compare). Each index writes its own slot, so what the caller assembles is the same
+// bits for any number of threads. Header-only: pdw::analysis links no other pdw library.
 
 #include <algorithm>
 #include <atomic>
