@@ -1,9 +1,9 @@
 # The paper's GA with the settings of the quick job's GA phase (configs/quick.yaml: P = 128, mixed
 # mutation, restarts after 15 stalled generations, the staged fitness, the certified champion and
-# hall, the run's end on its first gait certified at 1 and 0.5 ms) in the free setting: Table I's genes and ranges, the
-# incline (4 to 30 degrees) and the launch state evolved, as search_ga_free.yaml (session 20,
-# docs/benchmarks.md "The GA on the staged fitness in Table I's world"). The seed and the budget
-# come from the command line.
+# hall, the run's end on its first gait certified at 1 and 0.5 ms) in the free setting: Table I's
+# genes and ranges, the incline (4 to 30 degrees) and the launch state evolved, as
+# search_ga_free.yaml (session 20, docs/benchmarks.md "The GA on the staged fitness in Table I's
+# world"). The seed and the budget come from the command line.
 world:
   slope_deg: 25
 simulation:
