@@ -171,6 +171,10 @@ struct FitnessDef {
   double cycle_scale = 0.02;           ///< cycle: the return error at which the reward is ln 2 (range [1e-06, 10])
   double certified_scale = 0.02;       ///< certified_steps, staged: the return error at which a step counts half (range [1e-06, 10])
   TargetGait target_gait = TargetGait::kAny;  ///< any | walk | run: whose class steps count (fitness, certification)
+  /// staged: the Froude number from which a class step earns its whole reward; below it the reward
+  /// falls in proportion (FroudeShare), so a stable shuffle in place is worth less than a stable
+  /// walk at this speed. 0: every speed alike (the staged fitness as before the key existed).
+  double staged_froude_min = 0.0;      ///< staged: Froude number of the whole reward (range [0, 10]; 0: off)
   bool operator==(const FitnessDef&) const = default;
 };
 

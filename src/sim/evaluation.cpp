@@ -54,6 +54,11 @@ double StagedReward(const LimitCycle& c, double scale) {
   return CertifiedReward(c, scale) * StabilityReward(c.contraction);
 }
 
+double FroudeShare(double froude, double froude_min) {
+  if (!(froude_min > 0.0)) return 1.0;
+  return std::clamp(froude / froude_min, 0.0, 1.0);
+}
+
 double Fitness(const Evaluation& e, const FitnessDef& def) {
   if (IsNumericalFailure(e.death)) return 0.0;
   if (def.function == FitnessFunction::kCertifiedSteps) {
@@ -72,7 +77,8 @@ double Fitness(const Evaluation& e, const FitnessDef& def) {
     case FitnessFunction::kCycle: f *= 1.0 + CycleReward(e.limit_cycle, def.cycle_scale); break;
     case FitnessFunction::kCertifiedSteps: break;  // returned above: it is not built on eq. 1
     case FitnessFunction::kStaged:
-      f *= 1.0 + TargetClassSteps(e.gait, def.target_gait) * StagedReward(e.limit_cycle, def.certified_scale);
+      f *= 1.0 + TargetClassSteps(e.gait, def.target_gait) * StagedReward(e.limit_cycle, def.certified_scale) *
+                     FroudeShare(e.froude, def.staged_froude_min);
       break;
   }
   // NOTE: finite for every valid config (the FitnessDef floors, see core/config_fields.hpp); the

@@ -71,7 +71,7 @@ struct Evaluation {
 /// FitnessDef floors so that a perfectly upright body scores a large finite number; d is used as is
 /// (a body that went uphill scores negative, which selection counts as zero); a numerical failure
 /// scores 0. "cycle" is eq. (1) times 1 + CycleReward (the paper's future work E). "staged" is eq. 1
-/// times (1 + TargetClassSteps x StagedReward): a body with no cycle to judge (a fall, a roll, too few
+/// times (1 + TargetClassSteps x StagedReward x FroudeShare): a body with no cycle to judge (a fall, a roll, too few
 /// touchdowns) scores eq. 1, so the search climbs eq. 1's slope to the first steps; a walker or a
 /// runner on a stable cycle up to 1 + TargetClassSteps times more, one on an unstable cycle little more.
 /// "certified_steps" is not built on eq. 1: it is CertifiedSteps, a fitness a wheel cannot win.
@@ -102,6 +102,10 @@ double StabilityReward(double contraction);
 /// The "staged" fitness's reward per class step: CertifiedReward (the cycle's return error against
 /// `scale`) times StabilityReward (its contraction). 0 without a period. Range [0, 1].
 double StagedReward(const LimitCycle& c, double scale);
+
+/// The share of the staged reward a body's speed earns: min(1, froude / froude_min), and 1 when
+/// froude_min is 0 (FitnessDef::staged_froude_min off). Range [0, 1].
+double FroudeShare(double froude, double froude_min);
 
 /// The "cycle" fitness's reward: ln(1 + scale/e) / p, with e the return error of the gait's period p
 /// (1, 2 or 4): large for a gait that returns to the same state step after step, smaller for a limp

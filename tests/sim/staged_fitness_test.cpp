@@ -78,6 +78,31 @@ TEST(StagedFitness, IsEquationOneWithoutACycleToJudge) {
   EXPECT_EQ(Fitness(exploded, Staged()), 0.0);
 }
 
+TEST(StagedFitness, AFroudeFloorScalesTheStepsRewardByTheSpeedBelowIt) {
+  EXPECT_EQ(FroudeShare(0.0001, 0.0), 1.0);  // off: every speed alike
+  EXPECT_DOUBLE_EQ(FroudeShare(0.002, 0.01), 0.2);
+  EXPECT_EQ(FroudeShare(0.05, 0.01), 1.0);  // at or above the floor: the whole reward
+  EXPECT_EQ(FroudeShare(-1.0, 0.01), 0.0);  // never negative
+  Evaluation slow = Constructed();
+  slow.froude = 0.002;
+  FitnessDef floored = Staged();
+  floored.staged_froude_min = 0.01;
+  const double reward = StagedReward(slow.limit_cycle, floored.certified_scale);
+  // Only the steps' bonus is scaled: eq. 1 stays whole, so a slow walker still beats a fall.
+  EXPECT_DOUBLE_EQ(Fitness(slow, floored), EquationOne(slow) * (1.0 + 12 * reward * 0.2));
+  Evaluation fast = slow;
+  fast.froude = 0.02;
+  EXPECT_DOUBLE_EQ(Fitness(fast, floored), Fitness(fast, Staged()));
+  // Without a cycle to judge there is no bonus to scale.
+  Evaluation fall = slow;
+  fall.gait.gait = GaitClass::kFall;
+  fall.gait.class_steps = 0;
+  EXPECT_EQ(Fitness(fall, floored), EquationOne(fall));
+  // The key's default leaves the staged fitness bit for bit as it was.
+  EXPECT_EQ(FitnessDef{}.staged_froude_min, 0.0);
+  EXPECT_EQ(Fitness(slow, Staged()), EquationOne(slow) * (1.0 + 12 * reward));
+}
+
 TEST(TargetGait, CreditsTheClassStepsOnlyOfTheGaitItNames) {
   GaitSummary walk;
   walk.gait = GaitClass::kWalk;
