@@ -2,7 +2,7 @@
 # fitness, in the paper's setting: Table I's genes and ranges, a resting start on 25 degrees) with
 # a Froude floor: a class step earns its whole reward only at Froude 0.01 or more, in proportion
 # below (fitness.staged_froude_min, docs/search.md "The staged fitness"). Why: that GA's certified
-# walkers are shuffles at Froude 0.0006 to 0.005. Session 21, docs/benchmarks.md "A Froude floor in
+# walkers are shuffles at Froude 0.0006 to 0.0074. Session 21, docs/benchmarks.md "A Froude floor in
 # the staged fitness". The seed and the budget come from the command line.
 world:
   slope_deg: 25
