@@ -71,9 +71,10 @@ struct Evaluation {
 /// FitnessDef floors so that a perfectly upright body scores a large finite number; d is used as is
 /// (a body that went uphill scores negative, which selection counts as zero); a numerical failure
 /// scores 0. "cycle" is eq. (1) times 1 + CycleReward (the paper's future work E). "staged" is eq. 1
-/// times (1 + TargetClassSteps x StagedReward x FroudeShare): a body with no cycle to judge (a fall, a roll, too few
-/// touchdowns) scores eq. 1, so the search climbs eq. 1's slope to the first steps; a walker or a
-/// runner on a stable cycle up to 1 + TargetClassSteps times more, one on an unstable cycle little more.
+/// times (1 + TargetClassSteps x StagedReward x FroudeShare): a body with no cycle to judge (a fall,
+/// a roll, too few touchdowns) scores eq. 1, so the search climbs eq. 1's slope to the first steps;
+/// a walker or a runner on a stable cycle up to 1 + TargetClassSteps times more, one on an unstable
+/// cycle little more.
 /// "certified_steps" is not built on eq. 1: it is CertifiedSteps, a fitness a wheel cannot win.
 double Fitness(const Evaluation& e, const FitnessDef& def);
 
