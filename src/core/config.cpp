@@ -500,8 +500,8 @@ std::string ToYaml(const Config& c) {
   // it was before the section existed.
   // NOTE: so are keys newer than the runs of earlier sessions, at their defaults
   // (evolution.portfolio_cmaes_bodies, evolution.refine_top, fitness.target_gait,
-  // fitness.staged_froude_min): a resume would otherwise refuse those runs as written in an older
-  // layout.
+  // fitness.staged_froude_min, evolution.restart_stall_timer): a resume would otherwise refuse
+  // those runs as written in an older layout.
   EmitVisitor writer{y, c.evaluation == EvaluationDef{} ? "evaluation" : "", {}};
   const EvolutionDef defaults;
   if (c.evolution.portfolio_cmaes_bodies == defaults.portfolio_cmaes_bodies) writer.omit_keys.push_back("portfolio_cmaes_bodies");
@@ -509,6 +509,7 @@ std::string ToYaml(const Config& c) {
   if (c.fitness.target_gait == FitnessDef{}.target_gait) writer.omit_keys.push_back("target_gait");
   if (c.fitness.staged_froude_min == FitnessDef{}.staged_froude_min) writer.omit_keys.push_back("staged_froude_min");
   if (!c.evolution.certify_half_step) writer.omit_keys.push_back("certify_half_step");
+  if (c.evolution.restart_stall_timer == defaults.restart_stall_timer) writer.omit_keys.push_back("restart_stall_timer");
   Config copy = c;  // the visitor takes fields by reference; writing never changes them
   VisitConfigFields(copy, writer);
   y << YAML::Key << "genes" << YAML::Value << YAML::BeginMap;

@@ -122,6 +122,7 @@ void VisitConfigFields(Config& c, Visitor& v) {
   v.Integer("refine_evaluations", c.evolution.refine_evaluations, 4, 10000);
   v.Integer("refine_top", c.evolution.refine_top, 0, 1000000);
   v.Integer("restart_stall", c.evolution.restart_stall, 0, 1000000);
+  v.Integer("restart_stall_timer", c.evolution.restart_stall_timer, 0, 1000000);
   v.Integer("islands", c.evolution.islands, 1, 64);
   v.Integer("certify_top", c.evolution.certify_top, 0, 1000);
   v.Integer("certify_hall", c.evolution.certify_hall, 0, 1000);

@@ -10,7 +10,7 @@ namespace pdw {
 
 using nlohmann::json;
 
-void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generation, int stall) {
+void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generation, int stall, int stall_timer) {
   double best = -HUGE_VAL;
   bool timer = false;
   for (const Individual& ind : evaluated) {
@@ -29,8 +29,10 @@ void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generat
     s.reached_timer = s.reached_timer || timer;
   }
   // NOTE: a line with a body alive at the timer has found a walker (or a runner): the fitness then
-  // climbs by stability and posture, slowly, and a restart would throw the walker's line away.
-  s.restart_next = stall > 0 && !s.reached_timer && generation - s.best_generation >= stall;
+  // climbs by stability and posture, slowly, and a restart would throw the walker's line away;
+  // only stall_timer > 0 restarts it, after a longer stall than a line that falls.
+  const int stalled = generation - s.best_generation;
+  s.restart_next = stall > 0 && (s.reached_timer ? stall_timer > 0 && stalled >= stall_timer : stalled >= stall);
 }
 
 namespace {
@@ -105,7 +107,8 @@ void GaSearch::Tell(const Population& evaluated, int generation) {
   if (stall == 0) return;
   const int islands = config_.evolution.islands;
   for (int k = 0; k < islands; ++k) {
-    UpdateGaRestart(lines_[static_cast<std::size_t>(k)], Island(evaluated, k, islands), generation, stall);
+    UpdateGaRestart(lines_[static_cast<std::size_t>(k)], Island(evaluated, k, islands), generation, stall,
+                    config_.evolution.restart_stall_timer);
   }
 }
 

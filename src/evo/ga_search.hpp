@@ -7,7 +7,8 @@
 // With evolution.restart_stall = N > 0 (docs/search.md, "GA restarts") it also remembers its
 // current line (the generation it was last drawn afresh), that line's best fitness and when it last
 // rose by 1%: once N generations pass without such a rise, and no body of the line has lived to the
-// timer, the next generation is drawn afresh (FreshPopulation).
+// timer, the next generation is drawn afresh (FreshPopulation); a line that has reached the timer
+// only after evolution.restart_stall_timer such generations, if that is set.
 //
 // With evolution.islands = K > 1 (docs/search.md, "GA islands") the population is K GAs side by
 // side, island k in slots [k P/K, (k + 1) P/K), each bred only from itself and, with restarts, each
@@ -32,8 +33,9 @@ struct GaRestartState {
 inline constexpr double kGaRestartMinGain = 0.01;
 
 /// Folds generation `generation`'s evaluated population into the rule's memory and decides whether
-/// the next generation restarts (`stall` generations without progress, no body alive at the timer).
-void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generation, int stall);
+/// the next generation restarts: `stall` generations without progress and no body of the line alive
+/// at the timer, or `stall_timer` > 0 such generations with one (0: a line at the timer never does).
+void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generation, int stall, int stall_timer = 0);
 
 class GaSearch final : public Search {
  public:

@@ -31,6 +31,14 @@ void ValidateForGa(const Config& config) {
                      std::to_string(k) + " islands of evolution.population " + std::to_string(p) +
                          ": each island's P/K must be a multiple of 4; use a K that divides P/4 = " + std::to_string(p / 4));
   }
+  // NOTE: refused rather than ignored: the timer's limit qualifies the restarts, and without them
+  // a user who set it would get a GA that never restarts.
+  if (config.evolution.restart_stall_timer > 0 && config.evolution.restart_stall == 0) {
+    ThrowConfigError(config, "evolution.restart_stall_timer",
+                     std::to_string(config.evolution.restart_stall_timer) +
+                         " generations, but evolution.restart_stall is 0 (no restarts); "
+                         "set restart_stall in [1, 1000000] or restart_stall_timer to 0");
+  }
 }
 
 Population InitialPopulation(const Config& config, std::int64_t& next_id) {

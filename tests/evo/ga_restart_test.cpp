@@ -63,6 +63,24 @@ TEST(GaRestartRule, NeverRestartsALineWithABodyAliveAtTheTimer) {
   EXPECT_FALSE(s.restart_next);
 }
 
+// restart_stall_timer: a line at the timer that stalls longer is restarted after all, and only
+// after the longer count (a rule that used `stall` for it, or ignored the timer, fails here).
+TEST(GaRestartRule, ALineAtTheTimerRestartsAfterTheTimersLongerStall) {
+  GaRestartState s;
+  UpdateGaRestart(s, WithBest(10.0, DeathReason::kTimeout), 0, 1, 3);
+  UpdateGaRestart(s, WithBest(10.0), 1, 1, 3);
+  UpdateGaRestart(s, WithBest(10.05), 2, 1, 3);  // +0.5%: no progress
+  EXPECT_FALSE(s.restart_next);                  // 2 stalled generations: past `stall`, not `stall_timer`
+  UpdateGaRestart(s, WithBest(10.0), 3, 1, 3);
+  EXPECT_TRUE(s.restart_next);
+  GaRestartState rising;
+  UpdateGaRestart(rising, WithBest(10.0, DeathReason::kTimeout), 0, 1, 2);
+  for (int g = 1; g <= 4; ++g) {
+    UpdateGaRestart(rising, WithBest(10.0 * (1.0 + 0.02 * g)), g, 1, 2);  // +2% a generation
+    EXPECT_FALSE(rising.restart_next) << g;
+  }
+}
+
 TEST(GaRestartRule, ANewLineStartsItsOwnCount) {
   GaRestartState s;
   s.line_start = 5;
@@ -133,6 +151,22 @@ TEST(GaRestart, TheGenerationAfterAStallIsAFreshUniformDraw) {
   // This run's lines stall (2 s of life on 10 degrees: everything falls), so the rule must fire.
   EXPECT_GE(restarts, 1);
   EXPECT_EQ(states.back().restarts, restarts);
+}
+
+// evolution.restart_stall_timer reaches the rule through Tell (a GaSearch that dropped it would
+// never restart this line at the timer).
+TEST(GaRestart, TheConfigsTimerStallRestartsALineAtTheTimer) {
+  Config c = ParseConfig(kRun, "restart.yaml");
+  c.evolution.restart_stall = 1;
+  for (const int stall_timer : {0, 2}) {
+    c.evolution.restart_stall_timer = stall_timer;
+    GaSearch ga(c);
+    ga.Tell(WithBest(10.0, DeathReason::kTimeout), 0);
+    ga.Tell(WithBest(10.0), 1);
+    EXPECT_FALSE(ga.restart_state().restart_next) << stall_timer;
+    ga.Tell(WithBest(10.0), 2);
+    EXPECT_EQ(ga.restart_state().restart_next, stall_timer == 2);
+  }
 }
 
 TEST(GaRestart, OffByDefaultIsThePaperGa) {
