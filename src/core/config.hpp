@@ -257,8 +257,9 @@ struct EvolutionDef {
   /// (the run's best ever) is kept by the run, not re-inserted. CMA-ES and MAP-Elites ignore it.
   int restart_stall = 0;               ///< generations without a rise before a GA restart (range [0, 1000000]; 0: never)
   /// With restart_stall, a line with a body alive at the timer is restarted too once this many
-  /// generations pass without a 1% rise: a line can hold an irregular walker that lives to the
-  /// timer on no cycle and never improves (docs/search.md, "GA restarts").
+  /// generations pass without a 1% rise, unless a body of it took 20 class steps on a life that
+  /// repeats at period 1 or 2: a line can hold an irregular walker that lives to the timer on no
+  /// cycle and never improves (docs/search.md, "GA restarts").
   int restart_stall_timer = 0;         ///< generations without a rise before restarting a line that reached the timer (range [0, 1000000]; 0: never)
   /// GA islands (docs/search.md, "GA islands"): the population is K independent GAs of P/K bodies
   /// each (slots [k P/K, (k + 1) P/K) are island k), with no migration; with restart_stall each

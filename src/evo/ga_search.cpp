@@ -5,34 +5,41 @@
 #include <iterator>
 
 #include "core/input_error.hpp"
+#include "evo/evolution.hpp"
 
 namespace pdw {
 
 using nlohmann::json;
 
-void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generation, int stall, int stall_timer) {
+void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generation, int stall, int stall_timer,
+                     TargetGait target) {
   double best = -HUGE_VAL;
-  bool timer = false;
+  bool timer = false, cycle = false;
   for (const Individual& ind : evaluated) {
     best = std::max(best, ind.result.fitness);
     timer = timer || ind.result.death == DeathReason::kTimeout;
+    cycle = cycle || (HasCertifiableSteps(ind.result.gait, target) && RepeatsAtPeriodOneOrTwo(ind.result.limit_cycle));
   }
   if (generation == s.line_start) {
     s.best = best;
     s.best_generation = generation;
     s.reached_timer = timer;
+    s.reached_cycle = cycle;
   } else {
     // NOTE: a relative rise, not any rise: a converged line's best creeps up by mutation noise
     // (eq. 1 is continuous in distance and posture) for ever without taking another step.
     if (best > s.best + kGaRestartMinGain * std::abs(s.best)) s.best_generation = generation;
     s.best = std::max(s.best, best);
     s.reached_timer = s.reached_timer || timer;
+    s.reached_cycle = s.reached_cycle || cycle;
   }
   // NOTE: a line with a body alive at the timer has found a walker (or a runner): the fitness then
   // climbs by stability and posture, slowly, and a restart would throw the walker's line away;
-  // only stall_timer > 0 restarts it, after a longer stall than a line that falls.
+  // only stall_timer > 0 restarts it, after a longer stall than a line that falls, and only if no
+  // body of it is on a cycle: such a line is what the certificate needs, however slowly it rises.
   const int stalled = generation - s.best_generation;
-  s.restart_next = stall > 0 && (s.reached_timer ? stall_timer > 0 && stalled >= stall_timer : stalled >= stall);
+  s.restart_next = stall > 0 && (s.reached_timer ? stall_timer > 0 && !s.reached_cycle && stalled >= stall_timer
+                                                 : stalled >= stall);
 }
 
 namespace {
@@ -44,19 +51,27 @@ Population Island(const Population& pop, int k, int islands) {
   return Population(first, first + static_cast<std::ptrdiff_t>(size));
 }
 
-json RestartToJson(const GaRestartState& s) {
+// NOTE: reached_cycle only with restart_stall_timer (`cycle`), the one rule that reads it, so the
+// checkpoint of every other GA run with restarts is as before.
+json RestartToJson(const GaRestartState& s, bool cycle) {
   // NOTE: the best fitness as its 17 significant digits in JSON (nlohmann round-trips doubles),
   // so a resumed run decides its restarts on the same bits.
-  return {{"line_start", s.line_start},       {"restarts", s.restarts},
-          {"best", s.best},                   {"best_generation", s.best_generation},
-          {"reached_timer", s.reached_timer}, {"restart_next", s.restart_next}};
+  json j = {{"line_start", s.line_start},       {"restarts", s.restarts},
+            {"best", s.best},                   {"best_generation", s.best_generation},
+            {"reached_timer", s.reached_timer}, {"restart_next", s.restart_next}};
+  if (cycle) j["reached_cycle"] = s.reached_cycle;
+  return j;
 }
 
-GaRestartState RestartFromJson(const json& state, const std::string& source, const std::string& key) {
-  const char* what = "must be the ga's restart state {line_start, restarts, best, best_generation, reached_timer, restart_next}";
-  if (!state.is_object() || state.size() != 6) ThrowInputError(source, 0, key, what);
+GaRestartState RestartFromJson(const json& state, const std::string& source, const std::string& key, bool cycle) {
+  const char* what = cycle ? "must be the ga's restart state {line_start, restarts, best, best_generation, reached_timer, "
+                             "restart_next, reached_cycle}"
+                           : "must be the ga's restart state {line_start, restarts, best, best_generation, reached_timer, "
+                             "restart_next}";
+  if (!state.is_object() || state.size() != (cycle ? 7u : 6u)) ThrowInputError(source, 0, key, what);
   GaRestartState s;
   try {
+    if (cycle) s.reached_cycle = state.at("reached_cycle").get<bool>();
     s.line_start = state.at("line_start").get<int>();
     s.restarts = state.at("restarts").get<int>();
     s.best = state.at("best").get<double>();
@@ -108,15 +123,16 @@ void GaSearch::Tell(const Population& evaluated, int generation) {
   const int islands = config_.evolution.islands;
   for (int k = 0; k < islands; ++k) {
     UpdateGaRestart(lines_[static_cast<std::size_t>(k)], Island(evaluated, k, islands), generation, stall,
-                    config_.evolution.restart_stall_timer);
+                    config_.evolution.restart_stall_timer, config_.fitness.target_gait);
   }
 }
 
 nlohmann::json GaSearch::SaveState() const {
   if (config_.evolution.restart_stall == 0) return nullptr;
-  if (config_.evolution.islands == 1) return RestartToJson(lines_.front());
+  const bool cycle = config_.evolution.restart_stall_timer > 0;
+  if (config_.evolution.islands == 1) return RestartToJson(lines_.front(), cycle);
   json all = json::array();
-  for (const GaRestartState& s : lines_) all.push_back(RestartToJson(s));
+  for (const GaRestartState& s : lines_) all.push_back(RestartToJson(s, cycle));
   return all;
 }
 
@@ -126,8 +142,9 @@ void GaSearch::LoadState(const nlohmann::json& state, const std::string& source,
     return;
   }
   const auto islands = static_cast<std::size_t>(config_.evolution.islands);
+  const bool cycle = config_.evolution.restart_stall_timer > 0;
   if (islands == 1) {
-    lines_.front() = RestartFromJson(state, source, key);
+    lines_.front() = RestartFromJson(state, source, key, cycle);
     return;
   }
   if (!state.is_array() || state.size() != islands) {
@@ -135,7 +152,9 @@ void GaSearch::LoadState(const nlohmann::json& state, const std::string& source,
                     "must be a list of " + std::to_string(islands) + " restart states, one per island (evolution.islands)");
   }
   std::vector<GaRestartState> lines;
-  for (std::size_t k = 0; k < islands; ++k) lines.push_back(RestartFromJson(state[k], source, key + "[" + std::to_string(k) + "]"));
+  for (std::size_t k = 0; k < islands; ++k) {
+    lines.push_back(RestartFromJson(state[k], source, key + "[" + std::to_string(k) + "]", cycle));
+  }
   lines_ = std::move(lines);
 }
 

@@ -8,7 +8,8 @@
 // current line (the generation it was last drawn afresh), that line's best fitness and when it last
 // rose by 1%: once N generations pass without such a rise, and no body of the line has lived to the
 // timer, the next generation is drawn afresh (FreshPopulation); a line that has reached the timer
-// only after evolution.restart_stall_timer such generations, if that is set.
+// only after evolution.restart_stall_timer such generations, if that is set, and never one that
+// has a body on a cycle.
 //
 // With evolution.islands = K > 1 (docs/search.md, "GA islands") the population is K GAs side by
 // side, island k in slots [k P/K, (k + 1) P/K), each bred only from itself and, with restarts, each
@@ -25,6 +26,9 @@ struct GaRestartState {
   double best = 0.0;          ///< the line's best fitness so far
   int best_generation = 0;    ///< the generation whose best last rose by 1% over the line's best
   bool reached_timer = false; ///< a body of the line lived to simulation.max_time
+  /// A body of the line took a certificate's class steps on a life repeating at period 1 or 2
+  /// (HasCertifiableSteps, RepeatsAtPeriodOneOrTwo): what restart_stall_timer spares.
+  bool reached_cycle = false;
   bool restart_next = false;  ///< the next Ask draws a fresh line
   bool operator==(const GaRestartState&) const = default;
 };
@@ -34,8 +38,10 @@ inline constexpr double kGaRestartMinGain = 0.01;
 
 /// Folds generation `generation`'s evaluated population into the rule's memory and decides whether
 /// the next generation restarts: `stall` generations without progress and no body of the line alive
-/// at the timer, or `stall_timer` > 0 such generations with one (0: a line at the timer never does).
-void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generation, int stall, int stall_timer = 0);
+/// at the timer, or `stall_timer` > 0 such generations with one but none on a cycle of `target`'s
+/// class steps (0: a line at the timer never restarts).
+void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generation, int stall, int stall_timer = 0,
+                     TargetGait target = TargetGait::kAny);
 
 class GaSearch final : public Search {
  public:

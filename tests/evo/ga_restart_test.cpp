@@ -81,6 +81,38 @@ TEST(GaRestartRule, ALineAtTheTimerRestartsAfterTheTimersLongerStall) {
   }
 }
 
+// A body that takes a certificate's class steps on a life repeating at period 1 or 2 spares its
+// line from restart_stall_timer (the line the certificate needs); 19 steps or period 4 do not.
+TEST(GaRestartRule, TheTimersStallSparesALineWithABodyOnACycle) {
+  const auto on_cycle = [](int class_steps, int period) {
+    Population pop = WithBest(10.0, DeathReason::kTimeout);
+    pop[1].result.gait.gait = GaitClass::kWalk;
+    pop[1].result.gait.class_steps = class_steps;
+    pop[1].result.limit_cycle.period = period;
+    pop[1].result.limit_cycle.periodic = true;
+    return pop;
+  };
+  GaRestartState spared, shy, long_period;
+  UpdateGaRestart(spared, on_cycle(20, 2), 0, 1, 2);
+  UpdateGaRestart(shy, on_cycle(19, 1), 0, 1, 2);
+  UpdateGaRestart(long_period, on_cycle(25, 4), 0, 1, 2);
+  EXPECT_TRUE(spared.reached_cycle);
+  EXPECT_FALSE(shy.reached_cycle);
+  EXPECT_FALSE(long_period.reached_cycle);
+  for (int g = 1; g <= 4; ++g) {
+    UpdateGaRestart(spared, WithBest(10.0), g, 1, 2);  // the cycle's body is gone from the population, not the line
+    UpdateGaRestart(shy, WithBest(10.0), g, 1, 2);
+    UpdateGaRestart(long_period, WithBest(10.0), g, 1, 2);
+    EXPECT_FALSE(spared.restart_next) << g;
+    EXPECT_EQ(shy.restart_next, g >= 2) << g;
+    EXPECT_EQ(long_period.restart_next, g >= 2) << g;
+  }
+  // A runner search's cycle is a runner's: a walking body on a cycle spares nothing there.
+  GaRestartState runner_search;
+  UpdateGaRestart(runner_search, on_cycle(20, 1), 0, 1, 2, TargetGait::kRun);
+  EXPECT_FALSE(runner_search.reached_cycle);
+}
+
 TEST(GaRestartRule, ANewLineStartsItsOwnCount) {
   GaRestartState s;
   s.line_start = 5;
@@ -210,6 +242,26 @@ TEST(GaRestart, RefusesARestartStateNoRunCouldReach) {
   Config off = c;
   off.evolution.restart_stall = 0;
   EXPECT_THROW(GaSearch(off).LoadState(s, "checkpoint.json", "k"), InputError);
+  // With restart_stall_timer the memory holds reached_cycle too, and only then.
+  Config timer = c;
+  timer.evolution.restart_stall_timer = 40;
+  const nlohmann::json with_cycle = GaSearch(timer).SaveState();
+  EXPECT_TRUE(with_cycle.contains("reached_cycle"));
+  EXPECT_FALSE(ga.SaveState().contains("reached_cycle"));
+  EXPECT_THROW(GaSearch(timer).LoadState(ga.SaveState(), "checkpoint.json", "k"), InputError);
+  EXPECT_THROW(ga.LoadState(with_cycle, "checkpoint.json", "k"), InputError);
+  GaSearch(timer).LoadState(with_cycle, "checkpoint.json", "k");
+}
+
+// With restart_stall_timer, the restart memory (reached_cycle with it) survives a stop and resume.
+TEST(GaRestart, WithTheTimersStallTheSameFilesResumed) {
+  Config c = ParseConfig(kRun, "restart.yaml");
+  c.evolution.restart_stall_timer = 3;
+  const fs::path one = Dir("timer_w1"), split = Dir("timer_split");
+  EXPECT_EQ(RunEvolution(c, one, 1).stop_reason, "generations");
+  EXPECT_TRUE(RunEvolution(c, split, 2, false, 4).interrupted);
+  EXPECT_EQ(RunEvolution(c, split, 1, true).stop_reason, "generations");
+  ExpectSameRun(one, split);
 }
 
 }  // namespace
