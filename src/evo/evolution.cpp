@@ -165,7 +165,7 @@ const Individual* StopCandidate(const Population& generation, TargetGait target)
   double best_error = 0.0;
   for (const Individual& ind : generation) {
     const LimitCycle& lc = ind.result.limit_cycle;
-    if (ind.reused || !HasCertifiableSteps(ind.result.gait, target) || !RepeatsAtPeriodOneOrTwo(lc)) continue;
+    if (ind.reused || !RepeatsWithCertifiableSteps(ind.result, target)) continue;
     const double error = lc.return_error[static_cast<std::size_t>(lc.period - 1)];
     if (!best || error < best_error || (error == best_error && ind.id < best->id)) {
       best = &ind;

@@ -73,6 +73,13 @@ inline bool HasCertifiableSteps(const GaitSummary& gait, TargetGait target) {
   return TargetClassSteps(gait, target) >= kCertifiedMinClassSteps;
 }
 
+/// Whether a life, by its own record, is worth a certificate's analysis: HasCertifiableSteps for
+/// `target` and a life that repeats at period 1 or 2 (RepeatsAtPeriodOneOrTwo). StopCandidate's
+/// screen, and the line that evolution.restart_stall_timer spares (evo/ga_search.hpp).
+inline bool RepeatsWithCertifiableSteps(const Evaluation& e, TargetGait target) {
+  return HasCertifiableSteps(e.gait, target) && RepeatsAtPeriodOneOrTwo(e.limit_cycle);
+}
+
 /// evolution.certify_top's candidates: the run's champion (the fittest ever), then the hall
 /// (state.hall, closest to a cycle first; empty without evolution.certify_hall), then the last
 /// generation's bodies by fitness (highest first; a tie keeps population order), one per distinct

@@ -18,7 +18,7 @@ void UpdateGaRestart(GaRestartState& s, const Population& evaluated, int generat
   for (const Individual& ind : evaluated) {
     best = std::max(best, ind.result.fitness);
     timer = timer || ind.result.death == DeathReason::kTimeout;
-    cycle = cycle || (HasCertifiableSteps(ind.result.gait, target) && RepeatsAtPeriodOneOrTwo(ind.result.limit_cycle));
+    cycle = cycle || RepeatsWithCertifiableSteps(ind.result, target);
   }
   if (generation == s.line_start) {
     s.best = best;
@@ -64,10 +64,8 @@ json RestartToJson(const GaRestartState& s, bool cycle) {
 }
 
 GaRestartState RestartFromJson(const json& state, const std::string& source, const std::string& key, bool cycle) {
-  const char* what = cycle ? "must be the ga's restart state {line_start, restarts, best, best_generation, reached_timer, "
-                             "restart_next, reached_cycle}"
-                           : "must be the ga's restart state {line_start, restarts, best, best_generation, reached_timer, "
-                             "restart_next}";
+  const std::string what = std::string("must be the ga's restart state {line_start, restarts, best, best_generation, "
+                                        "reached_timer, restart_next") + (cycle ? ", reached_cycle}" : "}");
   if (!state.is_object() || state.size() != (cycle ? 7u : 6u)) ThrowInputError(source, 0, key, what);
   GaRestartState s;
   try {

@@ -27,7 +27,7 @@ struct GaRestartState {
   int best_generation = 0;    ///< the generation whose best last rose by 1% over the line's best
   bool reached_timer = false; ///< a body of the line lived to simulation.max_time
   /// A body of the line took a certificate's class steps on a life repeating at period 1 or 2
-  /// (HasCertifiableSteps, RepeatsAtPeriodOneOrTwo): what restart_stall_timer spares.
+  /// (RepeatsWithCertifiableSteps, evo/evolution.hpp): what restart_stall_timer spares.
   bool reached_cycle = false;
   bool restart_next = false;  ///< the next Ask draws a fresh line
   bool operator==(const GaRestartState&) const = default;
