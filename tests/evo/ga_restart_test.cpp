@@ -254,6 +254,8 @@ TEST(GaRestart, RefusesARestartStateNoRunCouldReach) {
 }
 
 // With restart_stall_timer, the restart memory (reached_cycle with it) survives a stop and resume.
+// This run's bodies all fall, so it checks the memory's layout round-trips, not the timer's rule
+// (the GaRestartRule tests above do that).
 TEST(GaRestart, WithTheTimersStallTheSameFilesResumed) {
   Config c = ParseConfig(kRun, "restart.yaml");
   c.evolution.restart_stall_timer = 3;
