@@ -453,6 +453,13 @@ void Validate(const Config& config) {
                          " noisy samples cannot be combined with evolution.refine_launch: true; "
                          "set samples to 0 or refine_launch to false");
   }
+  if (config.fitness.staged_froude_power != FitnessDef{}.staged_froude_power && !(config.fitness.staged_froude_min > 0.0)) {
+    std::ostringstream k;
+    k << config.fitness.staged_froude_power;
+    ThrowConfigError(config, "fitness.staged_froude_power",
+                     k.str() + ", but fitness.staged_froude_min is 0 (no Froude share to shape); "
+                               "set staged_froude_min in (0, 10] or staged_froude_power to 1");
+  }
 }
 
 Config ParseConfig(const std::string& yaml_text, const std::string& source) {
@@ -500,7 +507,7 @@ std::string ToYaml(const Config& c) {
   // it was before the section existed.
   // NOTE: so are keys newer than the runs of earlier sessions, at their defaults
   // (evolution.portfolio_cmaes_bodies, evolution.refine_top, fitness.target_gait,
-  // fitness.staged_froude_min, evolution.restart_stall_timer): a resume would otherwise refuse
+  // fitness.staged_froude_min and _power, evolution.restart_stall_timer): a resume would otherwise refuse
   // those runs as written in an older layout.
   EmitVisitor writer{y, c.evaluation == EvaluationDef{} ? "evaluation" : "", {}};
   const EvolutionDef defaults;
@@ -508,6 +515,7 @@ std::string ToYaml(const Config& c) {
   if (c.evolution.refine_top == defaults.refine_top) writer.omit_keys.push_back("refine_top");
   if (c.fitness.target_gait == FitnessDef{}.target_gait) writer.omit_keys.push_back("target_gait");
   if (c.fitness.staged_froude_min == FitnessDef{}.staged_froude_min) writer.omit_keys.push_back("staged_froude_min");
+  if (c.fitness.staged_froude_power == FitnessDef{}.staged_froude_power) writer.omit_keys.push_back("staged_froude_power");
   if (!c.evolution.certify_half_step) writer.omit_keys.push_back("certify_half_step");
   if (c.evolution.restart_stall_timer == defaults.restart_stall_timer) writer.omit_keys.push_back("restart_stall_timer");
   Config copy = c;  // the visitor takes fields by reference; writing never changes them

@@ -175,6 +175,9 @@ struct FitnessDef {
   /// falls in proportion (FroudeShare), so a stable shuffle in place is worth less than a stable
   /// walk at this speed. 0: every speed alike (the staged fitness as before the key existed).
   double staged_froude_min = 0.0;      ///< staged: Froude number of the whole reward (range [0, 10]; 0: off)
+  /// staged: how steeply the share falls below staged_froude_min, min(1, Fr / F)^k: at k = 2 a
+  /// shuffle at a tenth of F earns a hundredth of its steps' reward rather than a tenth.
+  double staged_froude_power = 1.0;    ///< staged: the exponent k of the Froude share (range [1, 8]; 1: proportional)
   bool operator==(const FitnessDef&) const = default;
 };
 

@@ -54,9 +54,11 @@ double StagedReward(const LimitCycle& c, double scale) {
   return CertifiedReward(c, scale) * StabilityReward(c.contraction);
 }
 
-double FroudeShare(double froude, double froude_min) {
+double FroudeShare(double froude, double froude_min, double power) {
   if (!(froude_min > 0.0)) return 1.0;
-  return std::clamp(froude / froude_min, 0.0, 1.0);
+  const double share = std::clamp(froude / froude_min, 0.0, 1.0);
+  // power 1 returns the share itself, so the proportional share's fitnesses stay bit for bit.
+  return power == 1.0 ? share : std::pow(share, power);
 }
 
 double Fitness(const Evaluation& e, const FitnessDef& def) {
@@ -78,7 +80,7 @@ double Fitness(const Evaluation& e, const FitnessDef& def) {
     case FitnessFunction::kCertifiedSteps: break;  // returned above: it is not built on eq. 1
     case FitnessFunction::kStaged:
       f *= 1.0 + TargetClassSteps(e.gait, def.target_gait) * StagedReward(e.limit_cycle, def.certified_scale) *
-                     FroudeShare(e.froude, def.staged_froude_min);
+                     FroudeShare(e.froude, def.staged_froude_min, def.staged_froude_power);
       break;
   }
   // NOTE: finite for every valid config (the FitnessDef floors, see core/config_fields.hpp); the

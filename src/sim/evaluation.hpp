@@ -104,9 +104,9 @@ double StabilityReward(double contraction);
 /// `scale`) times StabilityReward (its contraction). 0 without a period. Range [0, 1].
 double StagedReward(const LimitCycle& c, double scale);
 
-/// The share of the staged reward a body's speed earns: min(1, froude / froude_min), and 1 when
-/// froude_min is 0 (FitnessDef::staged_froude_min off). Range [0, 1].
-double FroudeShare(double froude, double froude_min);
+/// The share of the staged reward a body's speed earns: min(1, froude / froude_min)^power, and 1
+/// when froude_min is 0 (FitnessDef::staged_froude_min off). Range [0, 1].
+double FroudeShare(double froude, double froude_min, double power = 1.0);
 
 /// The "cycle" fitness's reward: ln(1 + scale/e) / p, with e the return error of the gait's period p
 /// (1, 2 or 4): large for a gait that returns to the same state step after step, smaller for a limp

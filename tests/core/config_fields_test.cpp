@@ -206,6 +206,8 @@ Config AtEdge(const Config& base, int target, bool high, std::string& key) {
     s.min = std::min(s.min, s.fixed);
     s.max = std::max(s.max, s.fixed);
   }
+  // The power shapes the Froude floor's share, and is refused without a floor.
+  if (key == "fitness.staged_froude_power") c.fitness.staged_froude_min = 0.01;
   return c;
 }
 

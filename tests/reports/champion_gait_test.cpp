@@ -25,7 +25,11 @@ using namespace testing_support;
 
 TEST(ChampionGait, ReferenceWalkerIsTheCertifiedPeriodOneWalkThatAnalyzeFinds) {
   const SyntheticChampion ref = ReferenceWalker();
-  const ChampionGait g = AnalyzeChampion({"reference", ref.genome, ref.config, ""});
+  ChampionBody body;
+  body.title = "reference";
+  body.genome = ref.genome;
+  body.config = ref.config;
+  const ChampionGait g = AnalyzeChampion(body);
   EXPECT_EQ(g.gait_class, "walk");
   EXPECT_TRUE(g.converged);
   EXPECT_EQ(g.period, 1);

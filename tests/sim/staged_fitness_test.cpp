@@ -103,6 +103,30 @@ TEST(StagedFitness, AFroudeFloorScalesTheStepsRewardByTheSpeedBelowIt) {
   EXPECT_EQ(Fitness(slow, Staged()), EquationOne(slow) * (1.0 + 12 * reward));
 }
 
+TEST(StagedFitness, AFroudePowerSteepensTheShareBelowTheFloorOnly) {
+  EXPECT_DOUBLE_EQ(FroudeShare(0.002, 0.01, 2.0), 0.04);
+  EXPECT_DOUBLE_EQ(FroudeShare(0.001, 0.01, 3.0), 1e-3);
+  EXPECT_EQ(FroudeShare(0.02, 0.01, 4.0), 1.0);     // at or above the floor the power changes nothing
+  EXPECT_EQ(FroudeShare(0.0001, 0.0, 4.0), 1.0);    // no floor, no share to shape
+  EXPECT_EQ(FroudeShare(-1.0, 0.01, 2.0), 0.0);
+  // The default power is the proportional share, bit for bit (a wrong default or a pow() rounding
+  // would move every staged_froude_min run of session 21).
+  EXPECT_EQ(FitnessDef{}.staged_froude_power, 1.0);
+  for (const double fr : {0.0003, 0.0017, 0.0049, 0.0071}) EXPECT_EQ(FroudeShare(fr, 0.01, 1.0), fr / 0.01);
+  Evaluation slow = Constructed();
+  slow.froude = 0.002;
+  FitnessDef steep = Staged();
+  steep.staged_froude_min = 0.01;
+  steep.staged_froude_power = 2.0;
+  const double reward = StagedReward(slow.limit_cycle, steep.certified_scale);
+  EXPECT_DOUBLE_EQ(Fitness(slow, steep), EquationOne(slow) * (1.0 + 12 * reward * 0.04));
+  // Steeper, a slow cycle is worth less than under the proportional share, and never below eq. 1.
+  FitnessDef proportional = steep;
+  proportional.staged_froude_power = 1.0;
+  EXPECT_LT(Fitness(slow, steep), Fitness(slow, proportional));
+  EXPECT_GT(Fitness(slow, steep), EquationOne(slow));
+}
+
 TEST(TargetGait, CreditsTheClassStepsOnlyOfTheGaitItNames) {
   GaitSummary walk;
   walk.gait = GaitClass::kWalk;

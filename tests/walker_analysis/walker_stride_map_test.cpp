@@ -456,7 +456,9 @@ TEST(WalkerStrideMap, AStrideWhoseTouchdownCannotBeCutAboveTheInclineEndsWithAFu
                                             .AsStrideMap(),
                                         near.state, newton);
   // Before the fix the process ended in the search above; now the search ends, found or named.
-  if (!far.converged) EXPECT_FALSE(far.failure.empty());
+  if (!far.converged) {
+    EXPECT_FALSE(far.failure.empty());
+  }
 }
 
 }  // namespace
