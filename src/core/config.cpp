@@ -517,6 +517,7 @@ std::string ToYaml(const Config& c) {
   if (c.fitness.staged_froude_min == FitnessDef{}.staged_froude_min) writer.omit_keys.push_back("staged_froude_min");
   if (c.fitness.staged_froude_power == FitnessDef{}.staged_froude_power) writer.omit_keys.push_back("staged_froude_power");
   if (!c.evolution.certify_half_step) writer.omit_keys.push_back("certify_half_step");
+  if (!c.evolution.certify_quarter_step) writer.omit_keys.push_back("certify_quarter_step");
   if (c.evolution.restart_stall_timer == defaults.restart_stall_timer) writer.omit_keys.push_back("restart_stall_timer");
   Config copy = c;  // the visitor takes fields by reference; writing never changes them
   VisitConfigFields(copy, writer);

@@ -295,6 +295,10 @@ struct EvolutionDef {
   /// certifies it as well and the life there keeps to that orbit; that life is judged first, so a
   /// body refused by it costs no Newton search. At up to twice the certification's cost. Needs certify_top.
   bool certify_half_step = false;      ///< certify again at half world.time_step (a gait of the body, not of the grid)
+  /// With certify_half_step: certify at half and a quarter of the step too, the half-step
+  /// certificate asked again one halving down. Most cycles certified at 1 and 0.5 ms in Table I's
+  /// world keep to no cycle at 0.25 ms (docs/benchmarks.md, session 23).
+  bool certify_quarter_step = false;   ///< certify again at a quarter of world.time_step (needs certify_half_step)
   MapElitesDef map_elites;             ///< evolution.map_elites.*: the archive and its variation
   bool operator==(const EvolutionDef&) const = default;
 };

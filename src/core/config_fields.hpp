@@ -129,6 +129,7 @@ void VisitConfigFields(Config& c, Visitor& v) {
   v.Integer("certify_hall", c.evolution.certify_hall, 0, 1000);
   v.Bool("stop_certified", c.evolution.stop_certified);
   v.Bool("certify_half_step", c.evolution.certify_half_step);
+  v.Bool("certify_quarter_step", c.evolution.certify_quarter_step);
   {
     MapElitesDef& m = c.evolution.map_elites;
     // NOTE: an axis's edges take any finite value a descriptor may have; whether min < max is

@@ -39,6 +39,11 @@ void ValidateRunLoop(const Config& config) {
                      "true, but evolution.certify_top is 0 (nothing is certified); "
                      "set certify_top in [1, 1000] or certify_half_step to false");
   }
+  if (config.evolution.certify_quarter_step && !config.evolution.certify_half_step) {
+    ThrowConfigError(config, "evolution.certify_quarter_step",
+                     "true, but evolution.certify_half_step is false (the quarter step is asked after the half); "
+                     "set certify_half_step to true or certify_quarter_step to false");
+  }
   // NOTE: refused, as restart_stall is not: CMA-ES and MAP-Elites have no population to split, and
   // a user who asked for islands would otherwise get one search and think it was K.
   if (config.evolution.islands > 1 && config.evolution.algorithm != SearchAlgorithm::kGa) {

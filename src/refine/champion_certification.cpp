@@ -19,6 +19,12 @@ WalkerAnalysisOptions CertifyingOptions(int threads) {
   return options;
 }
 
+std::string FormatStep(const Config& config) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g s", config.world.time_step);
+  return text;
+}
+
 }  // namespace
 
 WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config, int threads) {
@@ -77,7 +83,19 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
   if (log) log->push_back(CertificationSummary(a, target));
   const bool certified = IsCertifiedChampion(a, target);
   if (!certified || !config.evolution.certify_half_step) return certified;
-  return CertifiedAtHalfTheStepToo(genome, config, a, target, log, threads);
+  if (!CertifiedAtHalfTheStepToo(genome, config, a, target, log, threads)) return false;
+  if (!config.evolution.certify_quarter_step) return true;
+  // The same certificate one halving down: at half the step, and again at a quarter of it. Its
+  // orbit at half the step is found afresh from that step's life, which has just been judged to
+  // repeat on the orbit continued from the config's step, so it is the same orbit.
+  Config finer = AtHalfTheTimeStep(config);
+  finer.evolution.certify_quarter_step = false;
+  std::vector<std::string> finer_log;
+  const bool quarter = CertifyChampion(genome, finer, log ? &finer_log : nullptr, threads);
+  if (log) {
+    for (const std::string& line : finer_log) log->push_back("one halving down (" + FormatStep(finer) + "): " + line);
+  }
+  return quarter;
 }
 
 bool CertifiedAtHalfTheStepToo(const Genome& genome, const Config& config, const WalkerAnalysis& a, TargetGait target,

@@ -34,8 +34,10 @@ std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target);
 /// HasCertifiableSteps, or repeating at neither period 1 nor 2 (RepeatsAtPeriodOneOrTwo), is
 /// refused with no orbit searched at either step. `log`
 /// receives one line per judgement made (CertificationSummary for an analysis), those at half the
-/// step prefixed "at half the step: ". The analyses run on `threads` threads; the verdict does not
-/// depend on them.
+/// step prefixed "at half the step: ". With evolution.certify_quarter_step as well, a body certified
+/// at both steps is certified again the same way at half the step (against a quarter of it), its
+/// lines prefixed "one halving down (STEP): ". The analyses run on `threads` threads; the verdict
+/// does not depend on them.
 bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std::string>* log = nullptr,
                      int threads = 1);
 

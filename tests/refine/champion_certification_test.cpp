@@ -253,6 +253,38 @@ TEST(ChampionCertification, ThePaperSettingsWalkerIsCertifiedAtBothStepsFromRest
                              "walk, 30 class steps, period 1, max |multiplier| 0.7719, certified");
 }
 
+// evolution.certify_quarter_step: the half-step certificate asked again one halving down (0.5
+// against 0.25 ms). Body 7,372 of the paper setting's Froude-floor run, seed 3 (session 21), is
+// certified at 1 and 0.5 ms, but its life at 0.25 ms keeps to no cycle; the paper setting's walker
+// keeps its orbit at all three steps (docs/benchmarks.md, session 23). Would fail were the quarter
+// step not asked, asked at the config's own or half step, or its verdict ignored.
+TEST(ChampionCertification, AtAQuarterOfTheStepThePaperWalkerStaysAndAGridCycleGoes) {
+  Config froude = LoadConfig(testing_support::SourcePath("configs/experiments/search_ga-staged-froude_paper.yaml"));
+  ASSERT_TRUE(froude.evolution.certify_half_step);
+  const Genome grid_cycle =
+      LoadGenome(testing_support::SourcePath("tests/refine/data/paper_froude_seed3_body7372.json"), froude);
+  std::vector<std::string> log;
+  EXPECT_TRUE(CertifyChampion(grid_cycle, froude, &log)) << "certified at 1 and 0.5 ms";
+  ASSERT_EQ(log.size(), 2u);
+  froude.evolution.certify_quarter_step = true;
+  log.clear();
+  EXPECT_FALSE(CertifyChampion(grid_cycle, froude, &log));
+  ASSERT_EQ(log.size(), 3u);
+  EXPECT_EQ(log[2].rfind("one halving down (0.0005 s): at half the step: walk, ", 0), 0u) << log[2];
+  EXPECT_NE(log[2].find("its life keeps to no cycle of period 1 or 2 within 0.02"), std::string::npos) << log[2];
+
+  Config paper = LoadConfig(testing_support::SourcePath("configs/experiments/search_ga-staged_paper.yaml"));
+  paper.evolution.certify_quarter_step = true;
+  log.clear();
+  EXPECT_TRUE(CertifyChampion(LoadGenome(testing_support::SourcePath("configs/genomes/paper_walker.json"), paper),
+                              paper, &log));
+  ASSERT_EQ(log.size(), 4u);
+  EXPECT_EQ(log[2].rfind("one halving down (0.0005 s): walk, 30 class steps, period 1, max |multiplier| 0.7719, certified", 0), 0u)
+      << log[2];
+  EXPECT_EQ(log[3].rfind("one halving down (0.0005 s): at half the step: walk, ", 0), 0u) << log[3];
+  EXPECT_NE(log[3].find("period 1, max |multiplier| 0.7209, certified"), std::string::npos) << log[3];
+}
+
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {
   Config c = ReferenceConfig();
   Genome faller = ReferenceGenome(c);
