@@ -2,8 +2,8 @@
 # fitness, Table I's world from rest on 25 degrees) searched at half the time step, 0.5 ms, and so
 # certified at 0.5 and 0.25 ms. Why: the walkers that search certifies at 1 ms mostly fail at 0.5
 # ms (they stand, or keep to no cycle), so is it the step the search runs at? Session 23,
-# docs/benchmarks.md "A steeper Froude share, and the search at half the step". The seed and the
-# budget come from the command line.
+# docs/benchmarks.md "A steeper Froude share, and the certificates at a quarter of the step".
+# The seed and the budget come from the command line.
 world:
   slope_deg: 25
   time_step: 0.0005

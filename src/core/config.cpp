@@ -507,8 +507,8 @@ std::string ToYaml(const Config& c) {
   // it was before the section existed.
   // NOTE: so are keys newer than the runs of earlier sessions, at their defaults
   // (evolution.portfolio_cmaes_bodies, evolution.refine_top, fitness.target_gait,
-  // fitness.staged_froude_min and _power, evolution.restart_stall_timer): a resume would otherwise refuse
-  // those runs as written in an older layout.
+  // fitness.staged_froude_min and _power, evolution.restart_stall_timer, certify_half_step and
+  // certify_quarter_step): a resume would otherwise refuse those runs as written in an older layout.
   EmitVisitor writer{y, c.evaluation == EvaluationDef{} ? "evaluation" : "", {}};
   const EvolutionDef defaults;
   if (c.evolution.portfolio_cmaes_bodies == defaults.portfolio_cmaes_bodies) writer.omit_keys.push_back("portfolio_cmaes_bodies");

@@ -19,6 +19,33 @@ WalkerAnalysisOptions CertifyingOptions(int threads) {
   return options;
 }
 
+/// The certificate's first screen at half config's step: the body's own life there has the class
+/// steps of fitness.target_gait and repeats at period 1 or 2. One line to `log` when refused.
+bool HalfStepLifeQualifies(const Genome& genome, const Config& config, TargetGait target, std::vector<std::string>* log) {
+  const Evaluation life = Evaluate(genome, AtHalfTheTimeStep(config));
+  const std::string head = "at half the step: " + std::string(ToString(life.gait.gait)) + ", " +
+                           std::to_string(life.gait.class_steps) + " class steps, ";
+  if (!HasCertifiableSteps(life.gait, target)) {
+    // A skip's 57 class steps are not "too few" for a runner: they are not a run's.
+    const bool other_class = (target == TargetGait::kWalk && life.gait.gait != GaitClass::kWalk) ||
+                             (target == TargetGait::kRun && life.gait.gait != GaitClass::kRun);
+    if (log) {
+      log->push_back(head + (other_class ? "not a " + std::string(ToString(target)) + ", not certified"
+                                         : "too few to certify, not certified"));
+    }
+    return false;
+  }
+  const LimitCycle& lc = life.limit_cycle;
+  if (!RepeatsAtPeriodOneOrTwo(lc)) {
+    char line[160];
+    std::snprintf(line, sizeof line, "its life keeps to no cycle of period 1 or 2 within %g (period %d: %.3g), not certified",
+                  config.simulation.limit_cycle_tolerance, lc.period, PeriodError(lc));
+    if (log) log->push_back(head + line);
+    return false;
+  }
+  return true;
+}
+
 std::string FormatStep(const Config& config) {
   char text[32];
   std::snprintf(text, sizeof text, "%g s", config.world.time_step);
@@ -56,51 +83,31 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
   // repeating at a divisor of the orbit's period 1 or 2 (CertifiedAtBothSteps), and a life is a
   // fraction of a second against an analysis's seconds. On the quick job's seed 4 it refused 13 of
   // 18 candidates, 4 of them not certified at 1 ms either (docs/search.md, "The half-step life first").
-  if (config.evolution.certify_half_step) {
-    const Evaluation life = Evaluate(genome, AtHalfTheTimeStep(config));
-    const std::string head = "at half the step: " + std::string(ToString(life.gait.gait)) + ", " +
-                             std::to_string(life.gait.class_steps) + " class steps, ";
-    if (!HasCertifiableSteps(life.gait, target)) {
-      // A skip's 57 class steps are not "too few" for a runner: they are not a run's.
-      const bool other_class = (target == TargetGait::kWalk && life.gait.gait != GaitClass::kWalk) ||
-                               (target == TargetGait::kRun && life.gait.gait != GaitClass::kRun);
-      if (log) {
-        log->push_back(head + (other_class ? "not a " + std::string(ToString(target)) + ", not certified"
-                                           : "too few to certify, not certified"));
-      }
-      return false;
-    }
-    const LimitCycle& lc = life.limit_cycle;
-    if (!RepeatsAtPeriodOneOrTwo(lc)) {
-      char line[160];
-      std::snprintf(line, sizeof line, "its life keeps to no cycle of period 1 or 2 within %g (period %d: %.3g), not certified",
-                    config.simulation.limit_cycle_tolerance, lc.period, PeriodError(lc));
-      if (log) log->push_back(head + line);
-      return false;
-    }
-  }
+  if (config.evolution.certify_half_step && !HalfStepLifeQualifies(genome, config, target, log)) return false;
   const WalkerAnalysis a = CertifyingAnalysis(genome, config, threads);
   if (log) log->push_back(CertificationSummary(a, target));
   const bool certified = IsCertifiedChampion(a, target);
   if (!certified || !config.evolution.certify_half_step) return certified;
-  if (!CertifiedAtHalfTheStepToo(genome, config, a, target, log, threads)) return false;
+  WalkerAnalysis half;
+  if (!CertifiedAtHalfTheStepToo(genome, config, a, target, log, threads, &half)) return false;
   if (!config.evolution.certify_quarter_step) return true;
-  // The same certificate one halving down: at half the step, and again at a quarter of it. Its
-  // orbit at half the step is found afresh from that step's life, which has just been judged to
-  // repeat on the orbit continued from the config's step, so it is the same orbit.
-  Config finer = AtHalfTheTimeStep(config);
-  finer.evolution.certify_quarter_step = false;
+  // The same certificate one halving down: the life at a quarter of the step first, then the
+  // orbit at half the step (the one continued from the config's step) continued to a quarter.
+  const Config finer = AtHalfTheTimeStep(config);
+  const std::string prefix = "one halving down (" + FormatStep(finer) + "): ";
   std::vector<std::string> finer_log;
-  const bool quarter = CertifyChampion(genome, finer, log ? &finer_log : nullptr, threads);
+  const bool quarter = HalfStepLifeQualifies(genome, finer, target, log ? &finer_log : nullptr) &&
+                       CertifiedAtHalfTheStepToo(genome, finer, half, target, log ? &finer_log : nullptr, threads);
   if (log) {
-    for (const std::string& line : finer_log) log->push_back("one halving down (" + FormatStep(finer) + "): " + line);
+    for (const std::string& line : finer_log) log->push_back(prefix + line);
   }
   return quarter;
 }
 
 bool CertifiedAtHalfTheStepToo(const Genome& genome, const Config& config, const WalkerAnalysis& a, TargetGait target,
-                               std::vector<std::string>* log, int threads) {
+                               std::vector<std::string>* log, int threads, WalkerAnalysis* half_out) {
   const WalkerAnalysis half = AnalyzeAtHalfTheStep(genome, config, a, CertifyingOptions(threads));
+  if (half_out) *half_out = half;
   const bool both = IsCertifiedChampion(half, target) && CertifiedAtBothSteps(a, half);
   if (log) {
     std::string line = "at half the step: " + CertificationSummary(half, target);

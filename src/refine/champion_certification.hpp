@@ -35,8 +35,9 @@ std::string CertificationSummary(const WalkerAnalysis& a, TargetGait target);
 /// refused with no orbit searched at either step. `log`
 /// receives one line per judgement made (CertificationSummary for an analysis), those at half the
 /// step prefixed "at half the step: ". With evolution.certify_quarter_step as well, a body certified
-/// at both steps is certified again the same way at half the step (against a quarter of it), its
-/// lines prefixed "one halving down (STEP): ". The analyses run on `threads` threads; the verdict
+/// at both steps is judged again one halving down: its life at a quarter of the step, then its orbit
+/// at half the step continued to a quarter (CertifiedAtHalfTheStepToo of the config at half the
+/// step), those lines prefixed "one halving down (STEP): ". The analyses run on `threads` threads; the verdict
 /// does not depend on them.
 bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std::string>* log = nullptr,
                      int threads = 1);
@@ -45,8 +46,10 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
 /// `at_step` at config's own step is certified (IsCertifiedChampion for `target`): the orbit
 /// continued to half the step is certified there too, of the same period, and the life there keeps
 /// to it (AnalyzeAtHalfTheStep, CertifiedAtBothSteps). One line, prefixed "at half the step: ", to
-/// `log`. bench/search_compare's --half-step judges a batch's runs by it.
+/// `log`. bench/search_compare's --half-step judges a batch's runs by it. `half_out`, when given,
+/// receives the analysis at half the step (for continuing that orbit one halving further).
 bool CertifiedAtHalfTheStepToo(const Genome& genome, const Config& config, const WalkerAnalysis& at_step,
-                               TargetGait target, std::vector<std::string>* log = nullptr, int threads = 1);
+                               TargetGait target, std::vector<std::string>* log = nullptr, int threads = 1,
+                               WalkerAnalysis* half_out = nullptr);
 
 }  // namespace pdw

@@ -278,11 +278,10 @@ TEST(ChampionCertification, AtAQuarterOfTheStepThePaperWalkerStaysAndAGridCycleG
   log.clear();
   EXPECT_TRUE(CertifyChampion(LoadGenome(testing_support::SourcePath("configs/genomes/paper_walker.json"), paper),
                               paper, &log));
-  ASSERT_EQ(log.size(), 4u);
-  EXPECT_EQ(log[2].rfind("one halving down (0.0005 s): walk, 30 class steps, period 1, max |multiplier| 0.7719, certified", 0), 0u)
-      << log[2];
-  EXPECT_EQ(log[3].rfind("one halving down (0.0005 s): at half the step: walk, ", 0), 0u) << log[3];
-  EXPECT_NE(log[3].find("period 1, max |multiplier| 0.7209, certified"), std::string::npos) << log[3];
+  // The orbit at 0.5 ms is continued to 0.25 ms, not searched afresh: one more line, not two.
+  ASSERT_EQ(log.size(), 3u);
+  EXPECT_EQ(log[2].rfind("one halving down (0.0005 s): at half the step: walk, ", 0), 0u) << log[2];
+  EXPECT_NE(log[2].find("period 1, max |multiplier| 0.7209, certified"), std::string::npos) << log[2];
 }
 
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {
