@@ -454,11 +454,10 @@ void Validate(const Config& config) {
                          "set samples to 0 or refine_launch to false");
   }
   if (config.fitness.staged_froude_power != FitnessDef{}.staged_froude_power && !(config.fitness.staged_froude_min > 0.0)) {
-    std::ostringstream k;
-    k << config.fitness.staged_froude_power;
     ThrowConfigError(config, "fitness.staged_froude_power",
-                     k.str() + ", but fitness.staged_froude_min is 0 (no Froude share to shape); "
-                               "set staged_froude_min in (0, 10] or staged_froude_power to 1");
+                     Num(config.fitness.staged_froude_power) +
+                         ", but fitness.staged_froude_min is 0 (no Froude share to shape); "
+                         "set staged_froude_min in (0, 10] or staged_froude_power to 1");
   }
 }
 
