@@ -65,3 +65,9 @@ add_test(NAME SearchCompare.GroupsBySeedlessNameAndCarriesACertifiedStopToTheBud
 add_test(NAME SearchCompare.HalfStepJudgesAtBothStepsAsTheRunsCertificate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_compare_half_step_test.sh $<TARGET_FILE:pdw> $<TARGET_FILE:search_compare>
                  ${PROJECT_SOURCE_DIR})
+# And bench/search_compare_quarter_step_test.sh: the paper setting's walker (certified at 1, 0.5 and
+# 0.25 ms) and a grid cycle of the Froude-floor run (at 1 and 0.5 ms only), judged with --half-step
+# and with --quarter-step.
+add_test(NAME SearchCompare.QuarterStepJudgesAtThreeStepsAsTheRunsCertificate
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_compare_quarter_step_test.sh $<TARGET_FILE:pdw> $<TARGET_FILE:search_compare>
+                 ${PROJECT_SOURCE_DIR})

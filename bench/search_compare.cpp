@@ -1,7 +1,7 @@
 // search_compare: what a batch of finished `pdw evolve` runs found within one evaluation budget
 // (docs/benchmarks.md, "## Search comparison"; `make -f Makefile.experiments search-compare`).
 //
-//   search_compare --budget N --trace TRACE.csv [--page DIR] [--half-step] [--gait walk|run] [--workers W] RUN_DIR...   > runs.csv
+//   search_compare --budget N --trace TRACE.csv [--page DIR] [--half-step | --quarter-step] [--gait walk|run] [--workers W] RUN_DIR...   > runs.csv
 //
 // For each run it reads config.yaml, individuals.csv and generations.csv, looks only at the bodies
 // with id < N (so every algorithm is judged on the same first N bodies, whatever its generation
@@ -25,7 +25,9 @@
 // (`analysed` counts them). With --half-step a first walker or runner must also be certified at half
 // each run's world.time_step, the same orbit continued there and the life keeping to it, as
 // evolution.certify_half_step certifies in a run (CertifiedAtHalfTheStepToo): an orbit certified at
-// one step only can be the step grid's (docs/analysis.md). With --gait walk (run) only walkers (runners) are
+// one step only can be the step grid's (docs/analysis.md). With --quarter-step, one halving further
+// as evolution.certify_quarter_step certifies (CertifiedAtAQuarterOfTheStepToo): at a quarter of the
+// step as well, the orbit at half the step continued there. With --gait walk (run) only walkers (runners) are
 // analysed, and the other gait's columns stay -1: a runner search's runs hold hundreds of screened
 // walkers, each an analysis of seconds. wall_time is the sum of generations.csv's wall_time over
 // the generations that hold those ids (unit: s; on the machine that ran them).
@@ -131,13 +133,17 @@ struct Verdict {
 /// The first certified of `candidates` (rows' indices, in id order) for `target`, analysed
 /// `workers` at a time; adds to `analysed` the candidates one at a time would have analysed.
 Found FirstCertified(const std::vector<Row>& rows, const std::vector<std::size_t>& candidates, TargetGait target,
-                     const Config& config, bool half_step, int workers, int& analysed) {
-  // The run's own certificate for this gait (refine/champion_certification.hpp), at one step or both.
+                     const Config& config, int halvings, int workers, int& analysed) {
+  // The run's own certificate for this gait (refine/champion_certification.hpp), at one step, at
+  // two (certify_half_step) or at three (certify_quarter_step).
   const auto judge = [&](std::size_t c) {
     const Genome& genome = rows[c].genome;
     const WalkerAnalysis a = CertifyingAnalysis(genome, config);
-    return Verdict{IsCertifiedChampion(a, target) && (!half_step || CertifiedAtHalfTheStepToo(genome, config, a, target)),
-                   a.evaluation.gait.class_steps, a.fixed_point.period, a.floquet.max_abs};
+    WalkerAnalysis half;
+    const bool certified = IsCertifiedChampion(a, target) &&
+                           (halvings < 1 || CertifiedAtHalfTheStepToo(genome, config, a, target, nullptr, 1, &half)) &&
+                           (halvings < 2 || CertifiedAtAQuarterOfTheStepToo(genome, config, half, target));
+    return Verdict{certified, a.evaluation.gait.class_steps, a.fixed_point.period, a.floquet.max_abs};
   };
   std::vector<Verdict> verdicts(static_cast<std::size_t>(workers));
   for (std::size_t first = 0; first < candidates.size(); first += static_cast<std::size_t>(workers)) {
@@ -171,7 +177,7 @@ std::string Csv(double v) {
 int Run(int argc, char** argv) {
   std::int64_t budget = 0;
   std::string trace_path, page_dir;
-  bool half_step = false;
+  int halvings = 0;  // 1 with --half-step, 2 with --quarter-step
   bool judge_walkers = true, judge_runners = true;
   int workers = 1;
   std::vector<std::string> runs;
@@ -184,7 +190,9 @@ int Run(int argc, char** argv) {
     } else if (a == "--page" && i + 1 < argc) {
       page_dir = argv[++i];
     } else if (a == "--half-step") {
-      half_step = true;
+      halvings = std::max(halvings, 1);
+    } else if (a == "--quarter-step") {
+      halvings = 2;
     } else if (a == "--gait" && i + 1 < argc) {
       const std::string gait = argv[++i];
       if (gait != "walk" && gait != "run") {
@@ -207,7 +215,7 @@ int Run(int argc, char** argv) {
     }
   }
   if (budget <= 0 || trace_path.empty() || runs.empty()) {
-    std::fprintf(stderr, "usage: search_compare --budget N (>= 1) --trace TRACE.csv [--page DIR] [--half-step] [--gait walk|run] [--workers W] RUN_DIR...\n");
+    std::fprintf(stderr, "usage: search_compare --budget N (>= 1) --trace TRACE.csv [--page DIR] [--half-step | --quarter-step] [--gait walk|run] [--workers W] RUN_DIR...\n");
     return 2;
   }
   // NOTE: never overwrite a file this program did not create (the trace is new or refused).
@@ -287,8 +295,8 @@ int Run(int argc, char** argv) {
       candidates->push_back(i);
     }
     int analysed = 0;
-    const Found walker = FirstCertified(rows, walker_candidates, TargetGait::kWalk, config, half_step, workers, analysed);
-    const Found runner = FirstCertified(rows, runner_candidates, TargetGait::kRun, config, half_step, workers, analysed);
+    const Found walker = FirstCertified(rows, walker_candidates, TargetGait::kWalk, config, halvings, workers, analysed);
+    const Found runner = FirstCertified(rows, runner_candidates, TargetGait::kRun, config, halvings, workers, analysed);
     // NOTE: a run that ended on its first certified gait (evolution.stop_certified) stopped because
     // it had what the budget was for; its best so far could only have grown. Its trace goes on flat
     // to the budget (a lower bound), so that the page's line of its group is not cut at the earliest

@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 
 struct AnalyzeOptions {
   BodySourceOptions source;
-  bool json = false, no_robustness = false, half_step = false;
+  bool json = false, no_robustness = false, half_step = false, quarter_step = false;
   std::string out, sweep;
   // NOTE: whether --out and --sweep were given, not whether their text is empty: `--out ""` and
   // `--sweep ""` are refused (an empty path, a sweep without slopes), not taken as left out.
@@ -222,13 +222,21 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
   }
   const WalkerAnalysis a = AnalyzeWalker(body.genome, body.config, options);
   nlohmann::json j = ToJson(a);
-  std::optional<WalkerAnalysis> half;
-  if (o.half_step) {
+  std::optional<WalkerAnalysis> half, quarter;
+  if (o.half_step || o.quarter_step) {
     // NOTE: a planar period-2 orbit certified at 1 ms is gone at 0.5 ms, while the reference
     // walker's multiplier converges with the step (docs/analysis.md, docs/search.md).
     half = AnalyzeAtHalfTheStep(body.genome, body.config, a, options);
     j["half_step"] = ToJson(*half);
     j["half_step"]["time_step"] = AtHalfTheTimeStep(body.config).world.time_step;
+  }
+  if (o.quarter_step) {
+    // One halving further, continuing the orbit found at half the step (evolution.certify_quarter_step):
+    // most walkers certified at 1 and 0.5 ms in Table I's world are gone at 0.25 ms (docs/search.md).
+    const Config half_config = AtHalfTheTimeStep(body.config);
+    quarter = AnalyzeAtHalfTheStep(body.genome, half_config, *half, options);
+    j["quarter_step"] = ToJson(*quarter);
+    j["quarter_step"]["time_step"] = AtHalfTheTimeStep(half_config).world.time_step;
   }
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -243,6 +251,17 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
                          : orbit_at_both ? "certified at the config's step only (at half the step the life does not keep "
                                            "to the orbit)"
                                          : "certified at the config's step only (an orbit of the step grid)";
+      if (quarter) {
+        std::printf("at a quarter of the time step (%.4g s): %s\n", j["quarter_step"]["time_step"].get<double>(),
+                    quarter->verdict.c_str());
+        if (CertifiedAtBothSteps(a, *half)) {
+          both = CertifiedAtBothSteps(*half, *quarter) ? "certified at all three steps"
+                 : OrbitCertifiedAtBothSteps(*half, *quarter)
+                     ? "certified at the config's step and at half of it only (at a quarter of the step the life "
+                       "does not keep to the orbit)"
+                     : "certified at the config's step and at half of it only (an orbit of the finer step grid)";
+        }
+      }
       std::printf("orbit: %s\n", both);
     }
   }
@@ -317,6 +336,9 @@ void AddAnalyzeCommand(CLI::App& app, Action& action) {
   cmd->add_flag("--half-step", opt->half_step,
                 "Analyse the body again at half the world's time step (no robustness): a gait of the body, "
                 "not of the step grid, is certified at both");
+  cmd->add_flag("--quarter-step", opt->quarter_step,
+                "As --half-step, and again at a quarter of the step, the orbit at half the step continued there "
+                "(evolution.certify_quarter_step's certificate)");
   cmd->callback([opt, cmd, &action] {
     opt->out_given = cmd->count("--out") > 0;
     opt->sweep_given = cmd->count("--sweep") > 0;

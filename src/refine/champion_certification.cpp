@@ -90,7 +90,11 @@ bool CertifyChampion(const Genome& genome, const Config& config, std::vector<std
   if (!certified || !config.evolution.certify_half_step) return certified;
   WalkerAnalysis half;
   if (!CertifiedAtHalfTheStepToo(genome, config, a, target, log, threads, &half)) return false;
-  if (!config.evolution.certify_quarter_step) return true;
+  return !config.evolution.certify_quarter_step || CertifiedAtAQuarterOfTheStepToo(genome, config, half, target, log, threads);
+}
+
+bool CertifiedAtAQuarterOfTheStepToo(const Genome& genome, const Config& config, const WalkerAnalysis& half,
+                                     TargetGait target, std::vector<std::string>* log, int threads) {
   // The same certificate one halving down: the life at a quarter of the step first, then the
   // orbit at half the step (the one continued from the config's step) continued to a quarter.
   const Config finer = AtHalfTheTimeStep(config);

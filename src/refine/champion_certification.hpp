@@ -52,4 +52,13 @@ bool CertifiedAtHalfTheStepToo(const Genome& genome, const Config& config, const
                                TargetGait target, std::vector<std::string>* log = nullptr, int threads = 1,
                                WalkerAnalysis* half_out = nullptr);
 
+/// CertifyChampion's last judgement with evolution.certify_quarter_step, for a body certified at
+/// config's step and at half of it (CertifiedAtHalfTheStepToo, whose `half_out` is `half`): its life
+/// at a quarter of the step has the class steps of `target` and repeats at period 1 or 2, and the
+/// orbit `half` continued to a quarter of the step is certified there, of the same period, with
+/// that life keeping to it. Lines to `log` prefixed "one halving down (STEP): ". bench/search_compare's
+/// --quarter-step judges a batch's runs by it.
+bool CertifiedAtAQuarterOfTheStepToo(const Genome& genome, const Config& config, const WalkerAnalysis& half,
+                                     TargetGait target, std::vector<std::string>* log = nullptr, int threads = 1);
+
 }  // namespace pdw

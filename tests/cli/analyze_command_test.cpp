@@ -51,11 +51,43 @@ TEST(AnalyzeCommand, HalfTheTimeStepTellsAGaitOfTheStepGridFromOneOfTheBody) {
   EXPECT_FALSE(h["certified"].get<bool>()) << h["verdict"];
   EXPECT_FALSE(h["fixed_point"]["converged"].get<bool>());
   EXPECT_EQ(h["robustness"], nullptr);
+  EXPECT_FALSE(j.contains("quarter_step"));  // one halving asked, one made
   // The same, as text: the verdict at each step and what it means for the certificate.
   const CommandResult t = Pdw("analyze " + body);
   ASSERT_EQ(t.code, 0) << t.out;
   EXPECT_NE(t.out.find("at half the time step (0.0005 s): skip: no periodic orbit found"), std::string::npos) << t.out;
   EXPECT_NE(t.out.find("orbit: certified at the config's step only"), std::string::npos) << t.out;
+}
+
+// --quarter-step: body 7,372 of the paper setting's Froude-floor run (seed 3) is certified at 1 and
+// 0.5 ms, but its life at 0.25 ms keeps to no cycle; the paper setting's walker keeps its orbit at
+// all three steps (evolution.certify_quarter_step's cases in tests/refine). Would fail were the
+// third analysis made at the half step again, or left out, or the orbit line not to read it.
+TEST(AnalyzeCommand, AQuarterOfTheStepTellsAnOrbitOfTheBodyFromOneOfTheFinerGrid) {
+  const CommandResult t = Pdw("analyze --config " + kSrc + "/configs/experiments/search_ga-staged-froude_paper.yaml --genome " +
+                              kSrc + "/tests/refine/data/paper_froude_seed3_body7372.json --no-robustness --quarter-step");
+  ASSERT_EQ(t.code, 0) << t.out;
+  EXPECT_NE(t.out.find("at half the time step (0.0005 s): walk: a period-1 limit cycle, stable"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("at a quarter of the time step (0.00025 s): walk"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("orbit: certified at the config's step and at half of it only (at a quarter of the step the "
+                       "life does not keep to the orbit)"),
+            std::string::npos)
+      << t.out;
+
+  // The walker as text, and its analysis.json (--out writes the JSON that --json prints).
+  const auto out = TempDir("quarter");
+  const CommandResult w = Pdw("analyze --config " + kSrc + "/configs/experiments/search_ga-staged_paper.yaml --genome " + kSrc +
+                              "/configs/genomes/paper_walker.json --no-robustness --quarter-step --out " + out.string());
+  ASSERT_EQ(w.code, 0) << w.out;
+  EXPECT_NE(w.out.find("orbit: certified at all three steps"), std::string::npos) << w.out;
+  std::ifstream f(out / "analysis.json");
+  const auto j = nlohmann::json::parse(f);
+  ASSERT_TRUE(j.contains("quarter_step"));
+  EXPECT_DOUBLE_EQ(j["quarter_step"]["time_step"].get<double>(), 0.00025);
+  EXPECT_TRUE(j["quarter_step"]["certified"].get<bool>()) << j["quarter_step"]["verdict"];
+  EXPECT_EQ(j["quarter_step"]["fixed_point"]["period"], j["fixed_point"]["period"]);
+  EXPECT_EQ(j["quarter_step"]["robustness"], nullptr);
+  EXPECT_DOUBLE_EQ(j["half_step"]["time_step"].get<double>(), 0.0005);
 }
 
 TEST(AnalyzeCommand, TheReferenceWalkerIsACertifiedWalk) {
