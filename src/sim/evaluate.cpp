@@ -31,6 +31,33 @@ std::optional<Evaluation> Live(const WalkerSpec& spec, const Config& config, con
   return r;
 }
 
+/// fitness.staged_half_step: a life `r` of `spec` with a staged reward above 0 is lived again at
+/// half the step, unobserved, and its fitness takes the smaller of the two rewards; everything
+/// else in `r` is the life at the config's step. nullopt when `stop` ends the second life.
+std::optional<Evaluation> WithHalfStepReward(Evaluation r, const WalkerSpec& spec, const Config& config,
+                                             const std::atomic<bool>* stop) {
+  const FitnessDef& def = config.fitness;
+  if (!def.staged_half_step || def.function != FitnessFunction::kStaged) return r;
+  const double bonus = StagedBonus(r, def);
+  // NOTE: a body with no reward at the step (a fall, a roll, no cycle) cannot lose one: its
+  // fitness is eq. 1 whatever its life at half the step, which is then not lived at all.
+  if (!(bonus > 0.0)) return r;
+  WalkerSpec half = spec;
+  half.time_step /= 2;
+  const std::optional<Evaluation> h = Live(half, config, stop, nullptr);
+  if (!h) return std::nullopt;
+  r.fitness = StagedFitness(r, def, std::min(bonus, StagedBonus(*h, def)));
+  return r;
+}
+
+/// One life of `spec` judged by config's fitness: Live, then WithHalfStepReward.
+std::optional<Evaluation> Judged(const WalkerSpec& spec, const Config& config, const std::atomic<bool>* stop,
+                                 SimulationObserver* observer) {
+  std::optional<Evaluation> r = Live(spec, config, stop, observer);
+  if (!r) return r;
+  return WithHalfStepReward(*r, spec, config, stop);
+}
+
 /// Gives every part of the body the velocity change of `impulse` (slope frame, unit: N s) on the
 /// torso (mass `torso_mass`, kg) at the end of this step. NOTE: only the torso's velocity is set;
 /// the joints pass the impulse on in the next step's constraint solve, exactly as an impulse on
@@ -101,7 +128,7 @@ double AggregateNoisyFitness(const std::vector<double>& fitness, NoiseAggregate 
 }
 
 Evaluation Simulate(const WalkerSpec& spec, const Config& config, SimulationObserver* observer) {
-  return *Live(spec, config, nullptr, observer);
+  return *Judged(spec, config, nullptr, observer);
 }
 
 WalkerSpec SpecFor(const Genome& genome, const Config& config) {
@@ -109,12 +136,12 @@ WalkerSpec SpecFor(const Genome& genome, const Config& config) {
 }
 
 Evaluation Evaluate(const Genome& genome, const Config& config, SimulationObserver* observer) {
-  return *Live(SpecFor(genome, config), config, nullptr, observer);
+  return *Judged(SpecFor(genome, config), config, nullptr, observer);
 }
 
 std::optional<Evaluation> EvaluateUnlessStopped(const Genome& genome, const Config& config,
                                                 const std::atomic<bool>& stop, SimulationObserver* observer) {
-  return Live(SpecFor(genome, config), config, &stop, observer);
+  return Judged(SpecFor(genome, config), config, &stop, observer);
 }
 
 }  // namespace pdw

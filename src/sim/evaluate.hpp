@@ -27,6 +27,9 @@ Evaluation Simulate(const WalkerSpec& spec, const Config& config, SimulationObse
 
 /// Simulates one life of `genome` in `config` from birth to death. `observer`, if given, sees the
 /// start, every step and the end (trajectories, gait analysis); it must not change the simulation.
+/// With fitness.staged_half_step a body with a staged reward lives once more, unobserved, at half
+/// world.time_step, and its fitness keeps the smaller of the two lives' StagedBonus (the rest of
+/// the result is the first life's).
 Evaluation Evaluate(const Genome& genome, const Config& config, SimulationObserver* observer = nullptr);
 
 /// As Evaluate, but gives up between two steps once `stop` is set (Ctrl-C, SIGTERM), so that even a

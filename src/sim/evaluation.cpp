@@ -61,16 +61,37 @@ double FroudeShare(double froude, double froude_min, double power) {
   return power == 1.0 ? share : std::pow(share, power);
 }
 
+double StagedBonus(const Evaluation& e, const FitnessDef& def) {
+  if (IsNumericalFailure(e.death)) return 0.0;
+  return TargetClassSteps(e.gait, def.target_gait) * StagedReward(e.limit_cycle, def.certified_scale) *
+         FroudeShare(e.froude, def.staged_froude_min, def.staged_froude_power);
+}
+
+namespace {
+
+/// Eq. 1, the product every fitness but certified_steps is built on.
+double Eq1(const Evaluation& e, const FitnessDef& def) {
+  const double hip = std::max(e.avg_hip, def.hip_floor);
+  const double roll = std::max(e.avg_roll, def.roll_floor);
+  return e.distance * (e.steps + def.epsilon) * (1.0 / hip) * std::log1p(1.0 / roll) * std::log1p(e.lifetime);
+}
+
+}  // namespace
+
+double StagedFitness(const Evaluation& e, const FitnessDef& def, double bonus) {
+  if (IsNumericalFailure(e.death)) return 0.0;
+  const double f = Eq1(e, def) * (1.0 + bonus);
+  return std::isfinite(f) ? f : 0.0;
+}
+
 double Fitness(const Evaluation& e, const FitnessDef& def) {
   if (IsNumericalFailure(e.death)) return 0.0;
   if (def.function == FitnessFunction::kCertifiedSteps) {
     const double c = CertifiedSteps(e, def.certified_scale, def.target_gait);
     return std::isfinite(c) ? c : 0.0;
   }
-  const double hip = std::max(e.avg_hip, def.hip_floor);
-  const double roll = std::max(e.avg_roll, def.roll_floor);
-  double f = e.distance * (e.steps + def.epsilon) * (1.0 / hip) * std::log1p(1.0 / roll) *
-             std::log1p(e.lifetime);
+  if (def.function == FitnessFunction::kStaged) return StagedFitness(e, def, StagedBonus(e, def));
+  double f = Eq1(e, def);
   switch (def.function) {
     case FitnessFunction::kWalking: break;
     case FitnessFunction::kRunning:
@@ -78,10 +99,7 @@ double Fitness(const Evaluation& e, const FitnessDef& def) {
       break;
     case FitnessFunction::kCycle: f *= 1.0 + CycleReward(e.limit_cycle, def.cycle_scale); break;
     case FitnessFunction::kCertifiedSteps: break;  // returned above: it is not built on eq. 1
-    case FitnessFunction::kStaged:
-      f *= 1.0 + TargetClassSteps(e.gait, def.target_gait) * StagedReward(e.limit_cycle, def.certified_scale) *
-                     FroudeShare(e.froude, def.staged_froude_min, def.staged_froude_power);
-      break;
+    case FitnessFunction::kStaged: break;  // returned above
   }
   // NOTE: finite for every valid config (the FitnessDef floors, see core/config_fields.hpp); the
   // guard is for a state that diverged without being caught as a numerical failure.

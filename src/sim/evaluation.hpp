@@ -104,6 +104,15 @@ double StabilityReward(double contraction);
 /// `scale`) times StabilityReward (its contraction). 0 without a period. Range [0, 1].
 double StagedReward(const LimitCycle& c, double scale);
 
+/// What the "staged" fitness multiplies eq. 1 by, less one: TargetClassSteps x StagedReward x
+/// FroudeShare of `e` (0 for a numerical failure). fitness.staged_half_step keeps the smaller of
+/// two lives' (sim/evaluate.cpp). Range [0, class_steps].
+double StagedBonus(const Evaluation& e, const FitnessDef& def);
+
+/// The "staged" fitness of `e` with `bonus` in place of its own StagedBonus: eq. 1 times (1 + bonus).
+/// Fitness(e, def) for a staged def is StagedFitness(e, def, StagedBonus(e, def)).
+double StagedFitness(const Evaluation& e, const FitnessDef& def, double bonus);
+
 /// The share of the staged reward a body's speed earns: min(1, froude / froude_min)^power, and 1
 /// when froude_min is 0 (FitnessDef::staged_froude_min off). Range [0, 1].
 double FroudeShare(double froude, double froude_min, double power = 1.0);

@@ -208,6 +208,8 @@ Config AtEdge(const Config& base, int target, bool high, std::string& key) {
   }
   // The power shapes the Froude floor's share, and is refused without a floor.
   if (key == "fitness.staged_froude_power") c.fitness.staged_froude_min = 0.01;
+  // The half-step life judges the staged reward only, and is refused beside another fitness.
+  if (key == "fitness.staged_half_step" && c.fitness.staged_half_step) c.fitness.function = FitnessFunction::kStaged;
   return c;
 }
 

@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
 
 #include "core/config.hpp"
+#include "core/genes.hpp"
 #include "core/genome.hpp"
+#include "core/input_error.hpp"
 #include "sim/evaluate.hpp"
 #include "sim/evaluation.hpp"
 #include "sim/sim_fixtures.hpp"
@@ -207,6 +210,76 @@ TEST(StagedFitness, TheRunnerIsAWheelAndScoresEquationOne) {
   const Evaluation walking = Measure("configs/runner.yaml", "configs/genomes/runner.json", FitnessFunction::kWalking);
   EXPECT_EQ(staged.gait.gait, GaitClass::kRoll);
   EXPECT_EQ(staged.fitness, walking.fitness);
+}
+
+TEST(StagedFitness, IsStagedFitnessOfItsOwnBonusBitForBit) {
+  Evaluation e = Constructed();
+  e.froude = 0.004;
+  FitnessDef def = Staged();
+  def.staged_froude_min = 0.01;
+  EXPECT_EQ(Fitness(e, def), StagedFitness(e, def, StagedBonus(e, def)));
+  EXPECT_EQ(StagedFitness(e, def, 0.0), EquationOne(e));
+  e.death = DeathReason::kNonFinite;
+  EXPECT_EQ(StagedBonus(e, def), 0.0);
+  EXPECT_EQ(StagedFitness(e, def, 3.0), 0.0);
+}
+
+/// The life of `genome` in `config` at half its step, fitness.staged_half_step off.
+Evaluation AtHalfTheStep(const Genome& genome, Config config) {
+  config.world.time_step /= 2;
+  config.fitness.staged_half_step = false;
+  return Evaluate(genome, config);
+}
+
+// fitness.staged_half_step: the smaller of two lives' rewards, the second at half the step. The
+// quick job's seed-4 body 17,403 walks a cycle of the 1 ms step grid (certified there; at 0.5 ms a
+// life of 11 class steps, tests/refine) and loses most of its reward; the reference walker, an
+// orbit of its body at both steps, keeps most of it; a fall keeps eq. 1. Would fail were the second
+// life at the config's own step, the larger reward kept, the key ignored, or the rest of the result
+// (steps, distance) taken from the second life.
+TEST(StagedFitness, AtHalfTheStepTooACycleOfTheStepGridLosesItsReward) {
+  Config quick = LoadConfig(SourcePath("configs/quick.yaml"));
+  ASSERT_EQ(quick.fitness.function, FitnessFunction::kStaged);
+  ASSERT_FALSE(quick.fitness.staged_half_step);
+  Config both = quick;
+  both.fitness.staged_half_step = true;
+  const Genome grid = LoadGenome(SourcePath("tests/refine/data/quick_seed4_body17403.json"), quick);
+  const Evaluation at_step = Evaluate(grid, quick), at_half = AtHalfTheStep(grid, quick), judged = Evaluate(grid, both);
+  EXPECT_LT(at_half.gait.class_steps, at_step.gait.class_steps);
+  EXPECT_LT(StagedBonus(at_half, quick.fitness), 0.5 * StagedBonus(at_step, quick.fitness));
+  EXPECT_EQ(judged.fitness, StagedFitness(at_step, quick.fitness, StagedBonus(at_half, quick.fitness)));
+  EXPECT_LT(judged.fitness, 0.5 * at_step.fitness);
+  EXPECT_EQ(judged.steps, at_step.steps);
+  EXPECT_EQ(judged.distance, at_step.distance);
+  EXPECT_EQ(judged.gait.class_steps, at_step.gait.class_steps);
+
+  Config reference = LoadConfig(SourcePath("configs/reference.yaml"));
+  reference.fitness.function = FitnessFunction::kStaged;
+  Config reference_both = reference;
+  reference_both.fitness.staged_half_step = true;
+  const Genome walker = LoadGenome(SourcePath("configs/genomes/reference.json"), reference);
+  const Evaluation walker_step = Evaluate(walker, reference), walker_half = AtHalfTheStep(walker, reference);
+  const double kept = std::min(StagedBonus(walker_step, reference.fitness), StagedBonus(walker_half, reference.fitness));
+  EXPECT_EQ(Evaluate(walker, reference_both).fitness, StagedFitness(walker_step, reference.fitness, kept));
+  EXPECT_GT(kept, 0.5 * StagedBonus(walker_step, reference.fitness));
+
+  Genome faller = walker;
+  faller[Gene::v_ini] = Info(Gene::v_ini).limit_hi;  // launched far too fast: it falls at once
+  const Evaluation fall = Evaluate(faller, reference);
+  EXPECT_EQ(StagedBonus(fall, reference.fitness), 0.0);
+  EXPECT_EQ(Evaluate(faller, reference_both).fitness, fall.fitness);
+}
+
+TEST(StagedFitness, TheHalfStepKeyIsLeftOutOfConfigYamlAtItsDefaultAndRefusedBesideAnotherFitness) {
+  Config c = Config::Defaults();
+  EXPECT_EQ(ToYaml(c).find("staged_half_step"), std::string::npos);
+  c.fitness.function = FitnessFunction::kStaged;
+  c.fitness.staged_half_step = true;
+  const std::string yaml = ToYaml(c);
+  EXPECT_NE(yaml.find("staged_half_step: true"), std::string::npos) << yaml;
+  EXPECT_EQ(ParseConfig(yaml, "resolved.yaml"), c);
+  c.fitness.function = FitnessFunction::kWalking;
+  EXPECT_THROW(Validate(c), InputError);
 }
 
 }  // namespace
