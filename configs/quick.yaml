@@ -11,11 +11,12 @@
 # certified champion at the end (certify_top 8 of the fittest ever, then the hall of the run's 8
 # walkers closest to a cycle, certify_hall 8). A certificate counts only if it holds at half the
 # time step too (certify_half_step: at 1 ms alone, 7 of the 9 walkers of session 9 were orbits of
-# the step grid). Measured (docs/search.md, "the certificates at half the time step"): seeds 1 to 5
-# all end on a walker certified at 1 and 0.5 ms, period 1 (max |multiplier| at 1 ms / 0.5 ms: seed
-# 1 0.960 / 0.993, 2, the demo's, 0.834 / 0.968, 3 0.874 / 0.901, 4 0.740 / 0.872, 5 0.949 /
-# 0.967); with --workers 2 the demo's seed 2 takes 26 s of wall time, seed 4 the longest, 108 s
-# (docs/benchmarks.md, "The quick job re-timed").
+# the step grid), and since session 24 at a quarter of it (certify_quarter_step: the champions of
+# seeds 1 and 3 at 1 and 0.5 ms lost their orbits at 0.25 ms). Measured (docs/benchmarks.md, "The
+# quick job at three steps"): seeds 1 to 5 all end on a walker certified at 1, 0.5 and 0.25 ms,
+# period 1 (max |multiplier| at 1 / 0.5 / 0.25 ms: seed 1 0.872 / 0.978 / 0.725, 2, the demo's,
+# 0.834 / 0.968 / 0.906, 3 0.873 / 0.901 / 0.923, 4 0.740 / 0.872 / 0.952, 5 0.949 / 0.967 /
+# 0.981); with --workers 2 the demo's seed 2 takes 41 s of wall time, seed 4 the longest, 115 s.
 world:
   slope_deg: 5
   feet: true
@@ -42,6 +43,7 @@ evolution:
   certify_hall: 8
   stop_certified: true
   certify_half_step: true
+  certify_quarter_step: true
 genes:
   r_foot: {min: 0.05, max: 0.1}
   l_l1: {min: 0.25, max: 0.5}

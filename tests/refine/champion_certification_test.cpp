@@ -68,7 +68,8 @@ TEST(ChampionCertification, AtHalfTheStepTooTheReferenceWalkerStaysAndTheQuickJo
   EXPECT_EQ(log[1].rfind("at half the step: walk, ", 0), 0u) << log[1];
 
   Config quick = LoadConfig(testing_support::SourcePath("configs/quick.yaml"));
-  quick.evolution.certify_half_step = false;  // quick.yaml asks for it since session 11
+  quick.evolution.certify_half_step = false;  // quick.yaml asks for it since session 11,
+  quick.evolution.certify_quarter_step = false;  // and for this since session 24
   const auto body = [&](const char* file) {
     return LoadGenome(testing_support::SourcePath(std::string("tests/refine/data/") + file), quick);
   };
