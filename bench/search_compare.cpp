@@ -1,7 +1,7 @@
 // search_compare: what a batch of finished `pdw evolve` runs found within one evaluation budget
 // (docs/benchmarks.md, "## Search comparison"; `make -f Makefile.experiments search-compare`).
 //
-//   search_compare --budget N --trace TRACE.csv [--page DIR] [--half-step | --quarter-step] [--gait walk|run] [--workers W] RUN_DIR...   > runs.csv
+//   search_compare --budget N --trace TRACE.csv [--page DIR] [--half-step] [--quarter-step] [--gait walk|run] [--workers W] RUN_DIR...   > runs.csv
 //
 // For each run it reads config.yaml, individuals.csv and generations.csv, looks only at the bodies
 // with id < N (so every algorithm is judged on the same first N bodies, whatever its generation
@@ -27,7 +27,7 @@
 // evolution.certify_half_step certifies in a run (CertifiedAtHalfTheStepToo): an orbit certified at
 // one step only can be the step grid's (docs/analysis.md). With --quarter-step, one halving further
 // as evolution.certify_quarter_step certifies (CertifiedAtAQuarterOfTheStepToo): at a quarter of the
-// step as well, the orbit at half the step continued there. With --gait walk (run) only walkers (runners) are
+// step as well, the orbit at half the step continued there (it implies --half-step). With --gait walk (run) only walkers (runners) are
 // analysed, and the other gait's columns stay -1: a runner search's runs hold hundreds of screened
 // walkers, each an analysis of seconds. wall_time is the sum of generations.csv's wall_time over
 // the generations that hold those ids (unit: s; on the machine that ran them).
@@ -215,7 +215,7 @@ int Run(int argc, char** argv) {
     }
   }
   if (budget <= 0 || trace_path.empty() || runs.empty()) {
-    std::fprintf(stderr, "usage: search_compare --budget N (>= 1) --trace TRACE.csv [--page DIR] [--half-step | --quarter-step] [--gait walk|run] [--workers W] RUN_DIR...\n");
+    std::fprintf(stderr, "usage: search_compare --budget N (>= 1) --trace TRACE.csv [--page DIR] [--half-step] [--quarter-step] [--gait walk|run] [--workers W] RUN_DIR...\n");
     return 2;
   }
   // NOTE: never overwrite a file this program did not create (the trace is new or refused).

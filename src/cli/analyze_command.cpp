@@ -337,8 +337,8 @@ void AddAnalyzeCommand(CLI::App& app, Action& action) {
                 "Analyse the body again at half the world's time step (no robustness): a gait of the body, "
                 "not of the step grid, is certified at both");
   cmd->add_flag("--quarter-step", opt->quarter_step,
-                "As --half-step, and again at a quarter of the step, the orbit at half the step continued there "
-                "(evolution.certify_quarter_step's certificate)");
+                "As --half-step (which it implies), and again at a quarter of the step, the orbit at half the step "
+                "continued there: what evolution.certify_quarter_step asks of the orbits");
   cmd->callback([opt, cmd, &action] {
     opt->out_given = cmd->count("--out") > 0;
     opt->sweep_given = cmd->count("--sweep") > 0;

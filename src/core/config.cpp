@@ -469,7 +469,7 @@ void Validate(const Config& config) {
   // land at the first step past their time); refused rather than given a meaning no one asked for.
   if (config.fitness.staged_half_step && config.evaluation.noise.samples > 0) {
     ThrowConfigError(config, "fitness.staged_half_step",
-                     "true cannot be combined with evaluation.noise.samples " +
+                     "true cannot be combined with evaluation.noise.samples: " +
                          std::to_string(config.evaluation.noise.samples) +
                          "; set samples to 0 or staged_half_step to false");
   }

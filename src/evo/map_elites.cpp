@@ -259,12 +259,17 @@ MapElites MapElites::Load(const json& j, const Config& config, const std::string
     if (ind.origin == Origin::kSurvivor) fail(k + ".individual.origin", "must be initial or offspring in map_elites");
     if (!ids.insert(ind.id).second) fail(k + ".individual.id", std::to_string(ind.id) + " is the elite of another cell too");
     // What its result says must be what is on file: the fitness under the run's function (bit for
-    // bit, since both come from the same Fitness) and the cell its descriptors fall in.
-    if (Fitness(ind.result, config.fitness) != ind.result.fitness) {
+    // bit, since both come from the same Fitness) and the cell its descriptors fall in. NOTE: with
+    // fitness.staged_half_step the fitness keeps the smaller reward of two lives, the second not on
+    // file: anything from eq. 1 (StagedFitness of no reward) up to the first life's own.
+    const double scored = Fitness(ind.result, config.fitness);
+    if (config.fitness.staged_half_step
+            ? !(ind.result.fitness <= scored && ind.result.fitness >= StagedFitness(ind.result, config.fitness, 0.0))
+            : scored != ind.result.fitness) {
       fail(k + ".individual.result.fitness",
            FormatNumber(ind.result.fitness) + " is not what its result scores under fitness.function " +
                std::string(ToString(config.fitness.function)) + " (" +
-               FormatNumber(Fitness(ind.result, config.fitness)) + ")");
+               FormatNumber(scored) + ")");
     }
     const std::optional<std::vector<int>> own = archive.CellOf(ind.result);
     if (own != cell) {

@@ -19,10 +19,18 @@ WalkerAnalysisOptions CertifyingOptions(int threads) {
   return options;
 }
 
+/// `config` judged by one life: fitness.staged_half_step off. NOTE: a certificate reads a life's gait
+/// and cycle and the stride map's orbit, never the fitness, so the key's second life would be paid
+/// for nothing (at a quarter of the step under certify_quarter_step, its eighth of the step).
+Config OneLife(Config config) {
+  config.fitness.staged_half_step = false;
+  return config;
+}
+
 /// The certificate's first screen at half config's step: the body's own life there has the class
 /// steps of fitness.target_gait and repeats at period 1 or 2. One line to `log` when refused.
 bool HalfStepLifeQualifies(const Genome& genome, const Config& config, TargetGait target, std::vector<std::string>* log) {
-  const Evaluation life = Evaluate(genome, AtHalfTheTimeStep(config));
+  const Evaluation life = Evaluate(genome, OneLife(AtHalfTheTimeStep(config)));
   const std::string head = "at half the step: " + std::string(ToString(life.gait.gait)) + ", " +
                            std::to_string(life.gait.class_steps) + " class steps, ";
   if (!HasCertifiableSteps(life.gait, target)) {
@@ -55,7 +63,7 @@ std::string FormatStep(const Config& config) {
 }  // namespace
 
 WalkerAnalysis CertifyingAnalysis(const Genome& genome, const Config& config, int threads) {
-  return AnalyzeWalker(genome, config, CertifyingOptions(threads));
+  return AnalyzeWalker(genome, OneLife(config), CertifyingOptions(threads));
 }
 
 bool IsCertifiedChampion(const WalkerAnalysis& a, TargetGait target) {
@@ -110,7 +118,7 @@ bool CertifiedAtAQuarterOfTheStepToo(const Genome& genome, const Config& config,
 
 bool CertifiedAtHalfTheStepToo(const Genome& genome, const Config& config, const WalkerAnalysis& a, TargetGait target,
                                std::vector<std::string>* log, int threads, WalkerAnalysis* half_out) {
-  const WalkerAnalysis half = AnalyzeAtHalfTheStep(genome, config, a, CertifyingOptions(threads));
+  const WalkerAnalysis half = AnalyzeAtHalfTheStep(genome, OneLife(config), a, CertifyingOptions(threads));
   if (half_out) *half_out = half;
   const bool both = IsCertifiedChampion(half, target) && CertifiedAtBothSteps(a, half);
   if (log) {

@@ -18,8 +18,20 @@ namespace {
 // still answers within 1/4 s of simulated time at the default 1 ms step.
 constexpr int kStopCheckInterval = 256;
 
+/// Whether a life of `config` with result `r` is judged by a second life at half the step
+/// (fitness.staged_half_step): only a body with a staged reward above 0. NOTE: one with none (a
+/// fall, a roll, no cycle) cannot lose it: its fitness is eq. 1 whatever its life at half the step,
+/// which is then not lived at all.
+bool NeedsHalfStepLife(const Evaluation& r, const FitnessDef& def) {
+  return def.staged_half_step && def.function == FitnessFunction::kStaged && StagedBonus(r, def) > 0.0;
+}
+
+/// One life of `spec`. With fitness.staged_half_step (and `judge_half_step`) a rewarded body is
+/// lived again at half the step, unobserved, and its fitness keeps the smaller of the two rewards;
+/// everything else in the result is the life at the config's step, and the observer's OnEnd sees
+/// that final result (a trajectory's result line is what `simulate --json` prints).
 std::optional<Evaluation> Live(const WalkerSpec& spec, const Config& config, const std::atomic<bool>* stop,
-                               SimulationObserver* observer) {
+                               SimulationObserver* observer, bool judge_half_step = true) {
   Simulation sim(spec, config.simulation);
   if (observer) observer->OnStart(sim);
   for (long long n = 1; sim.Step(); ++n) {
@@ -27,35 +39,15 @@ std::optional<Evaluation> Live(const WalkerSpec& spec, const Config& config, con
     if (stop && n % kStopCheckInterval == 0 && stop->load(std::memory_order_relaxed)) return std::nullopt;
   }
   Evaluation r = sim.Result(config.fitness);
+  if (judge_half_step && NeedsHalfStepLife(r, config.fitness)) {
+    WalkerSpec half = spec;
+    half.time_step /= 2;
+    const std::optional<Evaluation> h = Live(half, config, stop, nullptr, false);
+    if (!h) return std::nullopt;
+    r.fitness = StagedFitness(r, config.fitness, std::min(StagedBonus(r, config.fitness), StagedBonus(*h, config.fitness)));
+  }
   if (observer) observer->OnEnd(sim, r);
   return r;
-}
-
-/// fitness.staged_half_step: a life `r` of `spec` with a staged reward above 0 is lived again at
-/// half the step, unobserved, and its fitness takes the smaller of the two rewards; everything
-/// else in `r` is the life at the config's step. nullopt when `stop` ends the second life.
-std::optional<Evaluation> WithHalfStepReward(Evaluation r, const WalkerSpec& spec, const Config& config,
-                                             const std::atomic<bool>* stop) {
-  const FitnessDef& def = config.fitness;
-  if (!def.staged_half_step || def.function != FitnessFunction::kStaged) return r;
-  const double bonus = StagedBonus(r, def);
-  // NOTE: a body with no reward at the step (a fall, a roll, no cycle) cannot lose one: its
-  // fitness is eq. 1 whatever its life at half the step, which is then not lived at all.
-  if (!(bonus > 0.0)) return r;
-  WalkerSpec half = spec;
-  half.time_step /= 2;
-  const std::optional<Evaluation> h = Live(half, config, stop, nullptr);
-  if (!h) return std::nullopt;
-  r.fitness = StagedFitness(r, def, std::min(bonus, StagedBonus(*h, def)));
-  return r;
-}
-
-/// One life of `spec` judged by config's fitness: Live, then WithHalfStepReward.
-std::optional<Evaluation> Judged(const WalkerSpec& spec, const Config& config, const std::atomic<bool>* stop,
-                                 SimulationObserver* observer) {
-  std::optional<Evaluation> r = Live(spec, config, stop, observer);
-  if (!r) return r;
-  return WithHalfStepReward(*r, spec, config, stop);
 }
 
 /// Gives every part of the body the velocity change of `impulse` (slope frame, unit: N s) on the
@@ -128,7 +120,7 @@ double AggregateNoisyFitness(const std::vector<double>& fitness, NoiseAggregate 
 }
 
 Evaluation Simulate(const WalkerSpec& spec, const Config& config, SimulationObserver* observer) {
-  return *Judged(spec, config, nullptr, observer);
+  return *Live(spec, config, nullptr, observer);
 }
 
 WalkerSpec SpecFor(const Genome& genome, const Config& config) {
@@ -136,12 +128,12 @@ WalkerSpec SpecFor(const Genome& genome, const Config& config) {
 }
 
 Evaluation Evaluate(const Genome& genome, const Config& config, SimulationObserver* observer) {
-  return *Judged(SpecFor(genome, config), config, nullptr, observer);
+  return *Live(SpecFor(genome, config), config, nullptr, observer);
 }
 
 std::optional<Evaluation> EvaluateUnlessStopped(const Genome& genome, const Config& config,
                                                 const std::atomic<bool>& stop, SimulationObserver* observer) {
-  return Judged(SpecFor(genome, config), config, &stop, observer);
+  return Live(SpecFor(genome, config), config, &stop, observer);
 }
 
 }  // namespace pdw

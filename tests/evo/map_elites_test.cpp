@@ -450,6 +450,43 @@ void ExpectRefused(const json& j, const Config& c, const std::string& key, const
   }
 }
 
+// fitness.staged_half_step: an elite's fitness keeps the smaller reward of its two lives, the second
+// not on file, so a resume takes any fitness from eq. 1 up to what its one result scores, and no
+// more. Would fail were the resume to ask for the one life's fitness bit for bit (every such run
+// refused), or to take any number.
+TEST(MapElitesState, UnderTheHalfStepRewardAnEliteScoresFromEquationOneToItsOwnLife) {
+  Config c = ToyConfig();
+  c.fitness.function = FitnessFunction::kStaged;
+  c.fitness.staged_half_step = true;
+  MapElites archive(c);
+  std::int64_t next_id = 0;
+  Population pop = archive.Ask(8, 0, next_id);
+  for (Individual& ind : pop) {
+    ToyEvaluate(ind, c);
+    Evaluation& e = ind.result;  // a walk on a stable cycle, whose life at half the step earned half its reward
+    e.gait.gait = GaitClass::kWalk;
+    e.gait.class_steps = 12;
+    e.limit_cycle.crossings = 13;
+    e.limit_cycle.period = 1;
+    e.limit_cycle.return_error = {0.01, 0.02, 0.03};
+    e.limit_cycle.contraction = 0.8;
+    ASSERT_GT(StagedBonus(e, c.fitness), 0.0);
+    e.fitness = StagedFitness(e, c.fitness, 0.5 * StagedBonus(e, c.fitness));
+  }
+  archive.Tell(pop);
+  const json good = archive.Save();
+  ASSERT_GE(good["elites"].size(), 1u);
+  EXPECT_NO_THROW(MapElites::Load(good, c, "run/checkpoint.json"));
+  const Evaluation& first = archive.elites().begin()->second.result;
+  const std::string e0 = "state.algorithm_state.elites[0].individual.result.fitness";
+  json j = good;  // more than its life at the config's step scores
+  j["elites"][0]["individual"]["result"]["fitness"] = Fitness(first, c.fitness) * 1.01;
+  ExpectRefused(j, c, e0, "is not what its result scores");
+  j = good;  // less than eq. 1
+  j["elites"][0]["individual"]["result"]["fitness"] = StagedFitness(first, c.fitness, 0.0) * 0.99;
+  ExpectRefused(j, c, e0, "is not what its result scores");
+}
+
 TEST(MapElitesState, AForgedArchiveIsRefusedNamingTheKey) {
   const Config c = ToyConfig();
   const json good = RunToy(c, 4, 32).Save();

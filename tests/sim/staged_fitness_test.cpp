@@ -212,12 +212,19 @@ TEST(StagedFitness, TheRunnerIsAWheelAndScoresEquationOne) {
   EXPECT_EQ(staged.fitness, walking.fitness);
 }
 
+// The staged fitness split in two (session 24) gives the bits the one expression gave before it:
+// written out here in its old order of operations, so a reordering of either half fails.
 TEST(StagedFitness, IsStagedFitnessOfItsOwnBonusBitForBit) {
   Evaluation e = Constructed();
   e.froude = 0.004;
   FitnessDef def = Staged();
   def.staged_froude_min = 0.01;
-  EXPECT_EQ(Fitness(e, def), StagedFitness(e, def, StagedBonus(e, def)));
+  const double old = e.distance * (e.steps + def.epsilon) * (1.0 / std::max(e.avg_hip, def.hip_floor)) *
+                     std::log1p(1.0 / std::max(e.avg_roll, def.roll_floor)) * std::log1p(e.lifetime) *
+                     (1.0 + TargetClassSteps(e.gait, def.target_gait) * StagedReward(e.limit_cycle, def.certified_scale) *
+                                FroudeShare(e.froude, def.staged_froude_min, def.staged_froude_power));
+  EXPECT_EQ(Fitness(e, def), old);
+  EXPECT_DOUBLE_EQ(StagedBonus(e, def), 12 * StagedReward(e.limit_cycle, def.certified_scale) * 0.4);
   EXPECT_EQ(StagedFitness(e, def, 0.0), EquationOne(e));
   e.death = DeathReason::kNonFinite;
   EXPECT_EQ(StagedBonus(e, def), 0.0);
@@ -248,6 +255,13 @@ TEST(StagedFitness, AtHalfTheStepTooACycleOfTheStepGridLosesItsReward) {
   EXPECT_LT(at_half.gait.class_steps, at_step.gait.class_steps);
   EXPECT_LT(StagedBonus(at_half, quick.fitness), 0.5 * StagedBonus(at_step, quick.fitness));
   EXPECT_EQ(judged.fitness, StagedFitness(at_step, quick.fitness, StagedBonus(at_half, quick.fitness)));
+  // An observer (a trajectory's result line) sees that fitness, not the first life's alone.
+  struct LastResult : SimulationObserver {
+    double fitness = -1;
+    void OnEnd(const Simulation&, const Evaluation& r) override { fitness = r.fitness; }
+  } observer;
+  EXPECT_EQ(Evaluate(grid, both, &observer).fitness, judged.fitness);
+  EXPECT_EQ(observer.fitness, judged.fitness);
   EXPECT_LT(judged.fitness, 0.5 * at_step.fitness);
   EXPECT_EQ(judged.steps, at_step.steps);
   EXPECT_EQ(judged.distance, at_step.distance);
