@@ -179,7 +179,7 @@ struct FitnessDef {
   /// shuffle at a tenth of F earns a hundredth of its steps' reward rather than a tenth.
   double staged_froude_power = 1.0;    ///< staged: the exponent k of the Froude share (range [1, 8]; 1: proportional)
   /// staged: a body whose staged reward is above 0 lives again at half world.time_step and keeps
-  /// the smaller of the two lives' rewards (StagedBonus, sim/evaluate.cpp), so that a cycle of the
+  /// the smaller of the two lives' rewards (StagedBonus, sim/evaluation.hpp), so that a cycle of the
   /// step grid, gone at half the step, earns eq. 1 alone. Why: most walkers certified at 1 ms in
   /// Table I's world are such cycles (docs/benchmarks.md, sessions 22 and 23).
   bool staged_half_step = false;       ///< staged: the reward of the worse of two lives, at the step and at half of it

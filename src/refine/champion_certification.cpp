@@ -21,7 +21,7 @@ WalkerAnalysisOptions CertifyingOptions(int threads) {
 
 /// `config` judged by one life: fitness.staged_half_step off. NOTE: a certificate reads a life's gait
 /// and cycle and the stride map's orbit, never the fitness, so the key's second life would be paid
-/// for nothing (at a quarter of the step under certify_quarter_step, its eighth of the step).
+/// for nothing (under certify_quarter_step the screen at 0.25 ms would live again at 0.125 ms).
 Config OneLife(Config config) {
   config.fitness.staged_half_step = false;
   return config;
