@@ -172,6 +172,14 @@ ChampionGait AnalyzeChampion(const ChampionBody& body, int threads) {
     g.half_certified = CertifiedAtBothSteps(a, half);
     g.half_orbit_certified = OrbitCertifiedAtBothSteps(a, half);
     g.half_verdict = half.verdict;
+    if (g.half_certified && body.config.evolution.certify_quarter_step) {
+      const Config half_config = AtHalfTheTimeStep(body.config);
+      const WalkerAnalysis quarter = AnalyzeAtHalfTheStep(body.genome, half_config, half, options);
+      g.quarter_step_analysed = true;
+      g.quarter_certified = CertifiedAtBothSteps(half, quarter);
+      g.quarter_orbit_certified = OrbitCertifiedAtBothSteps(half, quarter);
+      g.quarter_verdict = quarter.verdict;
+    }
   }
 
   AnalysisFigureData& d = g.figures;

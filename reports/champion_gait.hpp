@@ -60,11 +60,18 @@ struct ChampionGait {
   bool half_certified = false;       ///< CertifiedAtBothSteps: the orbit, and the life keeping to it (LifeKeepsToTheOrbit)
   bool half_orbit_certified = false; ///< OrbitCertifiedAtBothSteps: the orbit alone
   std::string half_verdict;
+  /// Once more at a quarter of the step, the half-step orbit continued there, made only when the
+  /// run asked its certificate that step (evolution.certify_quarter_step) and `half_certified`:
+  /// most walkers certified at 1 and 0.5 ms in Table I's world are gone at 0.25 ms (docs/search.md).
+  bool quarter_step_analysed = false;
+  bool quarter_certified = false;       ///< CertifiedAtBothSteps of the half and quarter steps
+  bool quarter_orbit_certified = false; ///< OrbitCertifiedAtBothSteps of the half and quarter steps
+  std::string quarter_verdict;
   AnalysisFigureData figures;
 };
 
-/// Simulates and analyses the champion (robustness off), and once more at half the time step when
-/// it is certified. Pure: the same body gives the same bits on any thread; thread-safe (each call
+/// Simulates and analyses the champion (robustness off), once more at half the time step when it
+/// is certified, and at a quarter when that holds and the run's certificate asks it. Pure: the same body gives the same bits on any thread; thread-safe (each call
 /// owns its simulations). Newton's Jacobians on `threads` threads (the result does not depend on
 /// them). About 1.3 s for a 30 s walk on one thread, 4 s with the half step.
 ChampionGait AnalyzeChampion(const ChampionBody& body, int threads = 1);

@@ -164,10 +164,18 @@ void GaitHtml(std::ostringstream& h, const ChampionGait& g, const std::string& f
   } else {
     row("limit cycle", g.has_section ? "not found" : "no touchdown to search from");
   }
-  // A certificate is the body's only when it holds at half the time step too (docs/analysis.md).
-  const std::string step = Num(g.time_step, "%g") + " s", half = Num(g.time_step / 2, "%g") + " s";
+  // A certificate is the body's only when it holds at half the time step too (docs/analysis.md),
+  // and at a quarter when the run's certificate asked that (evolution.certify_quarter_step).
+  const std::string step = Num(g.time_step, "%g") + " s", half = Num(g.time_step / 2, "%g") + " s",
+                    quarter = Num(g.time_step / 4, "%g") + " s";
   if (!g.certified) {
     row("certified", "no");
+  } else if (g.half_certified && g.quarter_step_analysed) {
+    const std::string both = "at " + step + " and " + half + " only";
+    row("certified", g.quarter_certified ? "yes, at all three time steps (" + step + ", " + half + " and " + quarter + ")"
+                     : g.quarter_orbit_certified
+                         ? both + ": at " + quarter + ", " + g.quarter_verdict + ", but the body's life there does not keep to it"
+                         : both + ", an orbit of the finer step grid: at " + quarter + ", " + g.quarter_verdict);
   } else if (g.half_certified) {
     row("certified", "yes, at both time steps (" + step + " and " + half + ")");
   } else if (g.half_orbit_certified) {

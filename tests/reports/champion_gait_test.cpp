@@ -84,6 +84,35 @@ TEST(ChampionGait, AnOrbitOfTheStepGridIsCertifiedAtTheRunsStepOnlyOnThePage) {
       << html.substr(html.find("certified"), 300);
 }
 
+// A run whose certificate asked a quarter of the step (evolution.certify_quarter_step): the page
+// judges there too. paper_walker.json keeps its orbit at 0.25 ms; body 7,372 of the session-23
+// search is certified at 1 and 0.5 ms and its life at 0.25 ms keeps to no cycle (both as
+// `pdw analyze --quarter-step` finds them, tests/cli/analyze_command_test.cpp). Would fail were
+// the quarter step skipped, made at the half step again, or an orbit lost there still called the
+// body's at both steps.
+TEST(ChampionGait, UnderTheQuarterStepCertificateThePageJudgesAtThreeSteps) {
+  const fs::path dir = FreshDir("quarter_report");
+  const auto run = [&](const char* name, const std::string& config, const std::string& genome) {
+    Config c = LoadConfig(kSrc + config);
+    c.evolution.certify_quarter_step = true;
+    WriteSyntheticRun((dir / name).string(), {8, 3, 5, 25.0, true}, SyntheticChampion{c, LoadGenome(kSrc + genome, c)});
+    return (dir / name).string();
+  };
+  const std::string walker = run("walker", "/configs/experiments/search_ga-staged_paper.yaml", "/configs/genomes/paper_walker.json");
+  const std::string grid = run("grid", "/configs/experiments/search_ga-staged-froude_paper.yaml",
+                               "/tests/refine/data/paper_froude_seed3_body7372.json");
+  ReportOptions options;
+  options.render = false;
+  BuildReport({walker, grid}, (dir / "report").string(), options);
+  const std::string html = ReadText(dir / "report" / "index.html");
+  const std::size_t first = html.find("yes, at all three time steps (0.001 s, 0.0005 s and 0.00025 s)");
+  EXPECT_NE(first, std::string::npos) << html.substr(html.find("certified"), 300);
+  const std::size_t second = html.find("at 0.001 s and 0.0005 s only: at 0.00025 s, walk");
+  ASSERT_NE(second, std::string::npos) << html.substr(html.rfind("certified"), 300);
+  EXPECT_GT(second, first) << "paper_walker.json (the first run) is the one certified at three steps";
+  EXPECT_EQ(html.find("yes, at both time steps"), std::string::npos) << "a run asking three steps is not judged at two";
+}
+
 TEST(ChampionGait, EnergyAndSpringSamplesAreTheLifesOwn) {
   const SyntheticChampion ref = ReferenceWalker();
   LifeRecorder life(1);
