@@ -71,9 +71,11 @@ struct ChampionGait {
 };
 
 /// Simulates and analyses the champion (robustness off), once more at half the time step when it
-/// is certified, and at a quarter when that holds and the run's certificate asks it. Pure: the same body gives the same bits on any thread; thread-safe (each call
-/// owns its simulations). Newton's Jacobians on `threads` threads (the result does not depend on
-/// them). About 1.3 s for a 30 s walk on one thread, 4 s with the half step.
+/// is certified, and at a quarter when that holds and the run's certificate asks it. Pure: the
+/// same body gives the same bits on any thread; thread-safe (each call owns its simulations).
+/// Newton's Jacobians on `threads` threads (the result does not depend on them). About 1.3 s for a
+/// 30 s walk on one thread, 4 s with the half step, about 9 s with the quarter too (each halving
+/// doubles a life's steps).
 ChampionGait AnalyzeChampion(const ChampionBody& body, int threads = 1);
 
 /// The life's samples for the figures: the inter-leg angle and rate, energy and spring compression

@@ -172,10 +172,14 @@ void GaitHtml(std::ostringstream& h, const ChampionGait& g, const std::string& f
     row("certified", "no");
   } else if (g.half_certified && g.quarter_step_analysed) {
     const std::string both = "at " + step + " and " + half + " only";
-    row("certified", g.quarter_certified ? "yes, at all three time steps (" + step + ", " + half + " and " + quarter + ")"
-                     : g.quarter_orbit_certified
-                         ? both + ": at " + quarter + ", " + g.quarter_verdict + ", but the body's life there does not keep to it"
-                         : both + ", an orbit of the finer step grid: at " + quarter + ", " + g.quarter_verdict);
+    if (g.quarter_certified) {
+      row("certified", "yes, at all three time steps (" + step + ", " + half + " and " + quarter + ")");
+    } else if (g.quarter_orbit_certified) {
+      row("certified", both + ": at " + quarter + ", " + g.quarter_verdict +
+                           ", but the body's life there does not keep to it");
+    } else {
+      row("certified", both + ", an orbit of the finer step grid: at " + quarter + ", " + g.quarter_verdict);
+    }
   } else if (g.half_certified) {
     row("certified", "yes, at both time steps (" + step + " and " + half + ")");
   } else if (g.half_orbit_certified) {

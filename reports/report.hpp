@@ -15,8 +15,9 @@ struct ReportOptions {
   bool render = true;       ///< false: never call the renderer (copies from the run directory still happen)
   int density_bins = 50;    ///< Fig. 7's fitness bins over [0, 100] percent (range [2, 1000])
   /// Each champion's gait figures (reports/champion_gait.hpp): its life re-simulated and its limit
-  /// cycle searched (and again at half the time step when certified there), a few seconds a run,
-  /// on up to hardware_concurrency() threads.
+  /// cycle searched (and again at half the time step when certified there, and at a quarter when
+  /// the run asked its certificate that step), a few seconds a run, on up to hardware_concurrency()
+  /// threads.
   bool gait = true;
 };
 

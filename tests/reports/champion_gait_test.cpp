@@ -85,11 +85,11 @@ TEST(ChampionGait, AnOrbitOfTheStepGridIsCertifiedAtTheRunsStepOnlyOnThePage) {
 }
 
 // A run whose certificate asked a quarter of the step (evolution.certify_quarter_step): the page
-// judges there too. paper_walker.json keeps its orbit at 0.25 ms; body 7,372 of the session-23
-// search is certified at 1 and 0.5 ms and its life at 0.25 ms keeps to no cycle (both as
-// `pdw analyze --quarter-step` finds them, tests/cli/analyze_command_test.cpp). Would fail were
-// the quarter step skipped, made at the half step again, or an orbit lost there still called the
-// body's at both steps.
+// judges there too. paper_walker.json keeps its orbit at 0.25 ms; body 7,372 of session 21's
+// Froude-floor search (seed 3) is certified at 1 and 0.5 ms and its life at 0.25 ms keeps to no
+// cycle (both as `pdw analyze --quarter-step` finds them, tests/cli/analyze_command_test.cpp).
+// Would fail were the quarter step skipped, made at the half step again, or an orbit lost there
+// still called the body's.
 TEST(ChampionGait, UnderTheQuarterStepCertificateThePageJudgesAtThreeSteps) {
   const fs::path dir = FreshDir("quarter_report");
   const auto run = [&](const char* name, const std::string& config, const std::string& genome) {
