@@ -26,6 +26,25 @@ inline WalkerSpec RunnerSpec() {
   return SpecFor(LoadGenome(SourcePath("configs/genomes/runner.json"), c), c);
 }
 
+/// A walk's evaluation built by hand, for the fitness functions' closed forms: 30 Fig. 6 steps, 2 m
+/// in 10 s, 12 strides of class walk on a period-2 cycle whose return error at its period, 0.01, is
+/// half certified_scale's 0.02; `contraction` as LimitCycle's (-1: not measured).
+inline Evaluation ConstructedWalk(double contraction = -1.0) {
+  Evaluation e;
+  e.steps = 30;  // Fig. 6 steps: not what the class-step fitnesses count
+  e.distance = 2.0;
+  e.lifetime = 10.0;
+  e.avg_hip = 0.5;
+  e.avg_roll = 0.1;
+  e.gait.gait = GaitClass::kWalk;
+  e.gait.class_steps = 12;
+  e.limit_cycle.crossings = 13;
+  e.limit_cycle.period = 2;
+  e.limit_cycle.return_error = {0.5, 0.01, 0.3};
+  e.limit_cycle.contraction = contraction;
+  return e;
+}
+
 /// A genome drawn uniformly from the config's ranges, from raw engine bits (the same on every
 /// toolchain, unlike std distributions).
 inline Genome RandomGenome(const Config& c, std::uint64_t seed) {

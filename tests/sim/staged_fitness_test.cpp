@@ -23,21 +23,7 @@ namespace {
 using testing_support::SourcePath;
 
 /// 12 strides of a walk on a period-2 cycle whose error is half the scale, contracting at 0.8.
-Evaluation Constructed() {
-  Evaluation e;
-  e.steps = 30;
-  e.distance = 2.0;
-  e.lifetime = 10.0;
-  e.avg_hip = 0.5;
-  e.avg_roll = 0.1;
-  e.gait.gait = GaitClass::kWalk;
-  e.gait.class_steps = 12;
-  e.limit_cycle.crossings = 13;
-  e.limit_cycle.period = 2;
-  e.limit_cycle.return_error = {0.5, 0.01, 0.3};
-  e.limit_cycle.contraction = 0.8;
-  return e;
-}
+Evaluation Constructed() { return testing_support::ConstructedWalk(0.8); }
 
 FitnessDef Staged() {
   FitnessDef f;
