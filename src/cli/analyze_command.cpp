@@ -51,6 +51,23 @@ struct SweepRequest {
   std::vector<double> values;  ///< the slope's in rad, a gene's in its Table I unit
 };
 
+/// What the analyses at the config's step, at half of it and (when made) at a quarter say of the
+/// orbit together: the "orbit:" line of the text and the JSON's "orbit".
+std::string OrbitAcrossSteps(const WalkerAnalysis& a, const WalkerAnalysis& half, const WalkerAnalysis* quarter) {
+  if (!IsCertified(a)) return "none at the config's step";
+  if (!CertifiedAtBothSteps(a, half)) {
+    return OrbitCertifiedAtBothSteps(a, half)
+               ? "certified at the config's step only (at half the step the life does not keep to the orbit)"
+               : "certified at the config's step only (an orbit of the step grid)";
+  }
+  if (!quarter) return "certified at both steps";
+  if (CertifiedAtBothSteps(half, *quarter)) return "certified at all three steps";
+  return OrbitCertifiedAtBothSteps(half, *quarter)
+             ? "certified at the config's step and at half of it only (at a quarter of the step the life does not "
+               "keep to the orbit)"
+             : "certified at the config's step and at half of it only (an orbit of the finer step grid)";
+}
+
 SweepRequest ParseSweep(const std::string& text) {
   const std::size_t eq = text.find('=');
   const std::string name = text.substr(0, eq == std::string::npos ? 0 : eq);
@@ -238,6 +255,7 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
     j["quarter_step"] = ToJson(*quarter);
     j["quarter_step"]["time_step"] = AtHalfTheTimeStep(half_config).world.time_step;
   }
+  if (half) j["orbit"] = OrbitAcrossSteps(a, *half, quarter ? &*quarter : nullptr);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -245,24 +263,11 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
     if (half) {
       std::printf("at half the time step (%.4g s): %s\n", j["half_step"]["time_step"].get<double>(),
                   half->verdict.c_str());
-      const bool orbit_at_both = OrbitCertifiedAtBothSteps(a, *half);
-      const char* both = !IsCertified(a)                  ? "none at the config's step"
-                         : CertifiedAtBothSteps(a, *half) ? "certified at both steps"
-                         : orbit_at_both ? "certified at the config's step only (at half the step the life does not keep "
-                                           "to the orbit)"
-                                         : "certified at the config's step only (an orbit of the step grid)";
       if (quarter) {
         std::printf("at a quarter of the time step (%.4g s): %s\n", j["quarter_step"]["time_step"].get<double>(),
                     quarter->verdict.c_str());
-        if (CertifiedAtBothSteps(a, *half)) {
-          both = CertifiedAtBothSteps(*half, *quarter) ? "certified at all three steps"
-                 : OrbitCertifiedAtBothSteps(*half, *quarter)
-                     ? "certified at the config's step and at half of it only (at a quarter of the step the life "
-                       "does not keep to the orbit)"
-                     : "certified at the config's step and at half of it only (an orbit of the finer step grid)";
-        }
       }
-      std::printf("orbit: %s\n", both);
+      std::printf("orbit: %s\n", j["orbit"].get<std::string>().c_str());
     }
   }
   if (o.out_given) {
