@@ -3,7 +3,7 @@
 # with contacts four times softer (world.contact_stiffness 5e4 N/m against 2e5: a 1 kg foot's
 # contact period 28 ms against 14, so more physics steps resolve each touchdown). Why: Table I's
 # world gives orbits of the step grid, and the contact model is pdw's own, not the paper's (which
-# gives none). Session 25, docs/benchmarks.md "The walker's ranges in the paper setting". The seed
+# gives none). Session 25, docs/benchmarks.md "Softer contacts in the paper setting". The seed
 # and the budget come from the command line.
 world:
   slope_deg: 25

@@ -1,0 +1,30 @@
+# search_ga-staged_free.yaml (the paper's GA with the quick job's GA settings on the staged
+# fitness, Table I's genes and ranges, the incline of 4 to 30 degrees and the launch state evolved)
+# with contacts four times softer (world.contact_stiffness 5e4 N/m against 2e5) and the champion
+# certified at 1, 0.5 and 0.25 ms, as search_ga-staged-soft_paper.yaml in the paper setting.
+# Session 25, docs/benchmarks.md "Softer contacts in the paper setting". The seed and the budget
+# come from the command line.
+world:
+  slope_deg: 25
+  contact_stiffness: 5.0e4
+simulation:
+  max_time: 20
+fitness:
+  function: staged
+evolution:
+  algorithm: ga
+  population: 128
+  generations: 100000
+  max_evaluations: 25600
+  seed: 1
+  mutation_scale: mixed
+  restart_stall: 15
+  certify_top: 8
+  certify_hall: 8
+  stop_certified: true
+  certify_half_step: true
+  certify_quarter_step: true
+genes:
+  slope: {evolve: true, min: 4, max: 30}
+  v_ini: {evolve: true}
+  omega_ini: {evolve: true}
