@@ -285,6 +285,33 @@ TEST(ChampionCertification, AtAQuarterOfTheStepThePaperWalkerStaysAndAGridCycleG
   EXPECT_NE(log[2].find("period 1, max |multiplier| 0.7209, certified"), std::string::npos) << log[2];
 }
 
+// The paper setting with contacts four times softer (configs/experiments/search_ga-staged-soft_paper.yaml,
+// world.contact_stiffness 5e4 N/m; session 25, docs/benchmarks.md "Softer contacts in the paper
+// setting"), where the search certifies walkers at three steps on 4 of seeds 1 to 5: its seed-5
+// walker, configs/genomes/paper_walker_soft.json, is certified by that config's own certificate at
+// 1, 0.5 and 0.25 ms, and under the default contacts (2e5 N/m) the same body stands. Would fail
+// were world.contact_stiffness not read (or read at another step), the quarter step not asked,
+// or the body's orbit lost.
+TEST(ChampionCertification, ThePaperWalkerOfSofterContactsIsCertifiedAtThreeStepsAndStandsOnTheHardOnes) {
+  Config soft = LoadConfig(testing_support::SourcePath("configs/experiments/search_ga-staged-soft_paper.yaml"));
+  ASSERT_DOUBLE_EQ(soft.world.contact_stiffness, 5.0e4);
+  ASSERT_TRUE(soft.evolution.certify_quarter_step);
+  for (const Gene g : {Gene::v_ini, Gene::omega_ini, Gene::slope}) EXPECT_FALSE(soft.genes[Index(g)].evolve);
+  const Genome body = LoadGenome(testing_support::SourcePath("configs/genomes/paper_walker_soft.json"), soft);
+  std::vector<std::string> log;
+  EXPECT_TRUE(CertifyChampion(body, soft, &log));
+  ASSERT_EQ(log.size(), 3u);
+  EXPECT_EQ(log[0], "walk, 34 class steps, period 1, max |multiplier| 0.6978, certified");
+  EXPECT_EQ(log[1], "at half the step: walk, 34 class steps, period 1, max |multiplier| 0.8522, certified");
+  EXPECT_EQ(log[2], "one halving down (0.0005 s): at half the step: walk, 33 class steps, period 1, max |multiplier| 0.896, certified");
+
+  Config hard = soft;
+  hard.world.contact_stiffness = WorldDef{}.contact_stiffness;
+  const Evaluation stands = Evaluate(body, hard);
+  EXPECT_EQ(stands.gait.gait, GaitClass::kStand) << "the walk is the soft contact's";
+  EXPECT_FALSE(CertifyChampion(body, hard));
+}
+
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {
   Config c = ReferenceConfig();
   Genome faller = ReferenceGenome(c);
