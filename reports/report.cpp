@@ -151,8 +151,13 @@ void ChampionHtml(std::ostringstream& h, const RunData& run, const std::string& 
 
 void GaitHtml(std::ostringstream& h, const ChampionGait& g, const std::string& folder,
               const std::vector<Figure>& figures, const ChampionBody& champion) {
+  // NOTE: the row "certified" is pdw analyze's judgement (its periods, no class-step screen), which
+  // can differ from the run's own certificate in run.log; the caption says so.
   h << "<h3>The champion's gait</h3>\n<table class=\"gait\"><caption>Re-simulated from this run's files and "
-       "analysed (pdw analyze --no-robustness)</caption>\n<tr><th>quantity</th><th>value</th></tr>\n";
+       "analysed as pdw analyze --no-robustness --half-step would"
+    << (g.quarter_step_analysed ? " (--quarter-step: the run certified at three steps)" : "")
+    << "; its judgement, not the run's own certificate (run.log)</caption>\n"
+       "<tr><th>quantity</th><th>value</th></tr>\n";
   auto row = [&](const char* name, const std::string& v) {
     h << "<tr><td>" << name << "</td><td class=\"num\">" << Html(v) << "</td></tr>\n";
   };

@@ -89,7 +89,7 @@ TEST(AnalyzeCommand, AQuarterOfTheStepTellsAnOrbitOfTheBodyFromOneOfTheFinerGrid
   EXPECT_EQ(j["quarter_step"]["robustness"], nullptr);
   EXPECT_DOUBLE_EQ(j["half_step"]["time_step"].get<double>(), 0.0005);
   // The orbit line's judgement is the JSON's too, for scripts.
-  EXPECT_EQ(j["orbit"], "certified at all three steps");
+  EXPECT_EQ(j.at("orbit"), "certified at all three steps");
 }
 
 TEST(AnalyzeCommand, TheReferenceWalkerIsACertifiedWalk) {

@@ -92,25 +92,38 @@ TEST(ChampionGait, AnOrbitOfTheStepGridIsCertifiedAtTheRunsStepOnlyOnThePage) {
 // still called the body's.
 TEST(ChampionGait, UnderTheQuarterStepCertificateThePageJudgesAtThreeSteps) {
   const fs::path dir = FreshDir("quarter_report");
-  const auto run = [&](const char* name, const std::string& config, const std::string& genome) {
+  const auto run = [&](const char* name, const std::string& config, const std::string& genome, bool quarter) {
     Config c = LoadConfig(kSrc + config);
-    c.evolution.certify_quarter_step = true;
+    c.evolution.certify_half_step = true;
+    c.evolution.certify_quarter_step = quarter;
     WriteSyntheticRun((dir / name).string(), {8, 3, 5, 25.0, true}, SyntheticChampion{c, LoadGenome(kSrc + genome, c)});
     return (dir / name).string();
   };
-  const std::string walker = run("walker", "/configs/experiments/search_ga-staged_paper.yaml", "/configs/genomes/paper_walker.json");
+  const std::string walker = run("walker", "/configs/experiments/search_ga-staged_paper.yaml", "/configs/genomes/paper_walker.json", true);
   const std::string grid = run("grid", "/configs/experiments/search_ga-staged-froude_paper.yaml",
-                               "/tests/refine/data/paper_froude_seed3_body7372.json");
+                               "/tests/refine/data/paper_froude_seed3_body7372.json", true);
+  // The same walker from a run whose certificate asked two steps only: the page judges it at two,
+  // so the third analysis follows certify_quarter_step and not certify_half_step.
+  const std::string two = run("two", "/configs/experiments/search_ga-staged_paper.yaml", "/configs/genomes/paper_walker.json", false);
   ReportOptions options;
   options.render = false;
-  BuildReport({walker, grid}, (dir / "report").string(), options);
+  BuildReport({walker, grid, two}, (dir / "report").string(), options);
   const std::string html = ReadText(dir / "report" / "index.html");
   const std::size_t first = html.find("yes, at all three time steps (0.001 s, 0.0005 s and 0.00025 s)");
   EXPECT_NE(first, std::string::npos) << html.substr(html.find("certified"), 300);
+  EXPECT_EQ(html.find("yes, at all three time steps", first + 1), std::string::npos) << "one run of three steps certifies";
   const std::size_t second = html.find("at 0.001 s and 0.0005 s only: at 0.00025 s, walk");
   ASSERT_NE(second, std::string::npos) << html.substr(html.rfind("certified"), 300);
   EXPECT_GT(second, first) << "paper_walker.json (the first run) is the one certified at three steps";
-  EXPECT_EQ(html.find("yes, at both time steps"), std::string::npos) << "a run asking three steps is not judged at two";
+  const std::size_t third = html.find("yes, at both time steps (0.001 s and 0.0005 s)");
+  ASSERT_NE(third, std::string::npos) << "a run asking two steps is judged at two";
+  EXPECT_GT(third, second) << "and it is the third run";
+  EXPECT_EQ(html.find("yes, at both time steps", third + 1), std::string::npos) << "a run asking three steps is not judged at two";
+  // The caption names the quarter step for the runs analysed there: the first and second, not the third.
+  const std::string caption = "(--quarter-step: the run certified at three steps)";
+  EXPECT_LT(html.find(caption), first);
+  const std::size_t last_caption = html.rfind(caption);
+  EXPECT_TRUE(last_caption > first && last_caption < second) << "the third run's gait names no quarter step";
 }
 
 TEST(ChampionGait, EnergyAndSpringSamplesAreTheLifesOwn) {
