@@ -155,7 +155,7 @@ void GaitHtml(std::ostringstream& h, const ChampionGait& g, const std::string& f
   // can differ from the run's own certificate in run.log; the caption says so.
   h << "<h3>The champion's gait</h3>\n<table class=\"gait\"><caption>Re-simulated from this run's files and "
        "analysed as pdw analyze --no-robustness --half-step would"
-    << (g.quarter_step_analysed ? " (--quarter-step: the run certified at three steps)" : "")
+    << (g.quarter_step_analysed ? " (with --quarter-step, as this run's certificate asks)" : "")
     << "; its judgement, not the run's own certificate (run.log)</caption>\n"
        "<tr><th>quantity</th><th>value</th></tr>\n";
   auto row = [&](const char* name, const std::string& v) {

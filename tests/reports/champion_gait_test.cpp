@@ -120,7 +120,7 @@ TEST(ChampionGait, UnderTheQuarterStepCertificateThePageJudgesAtThreeSteps) {
   EXPECT_GT(third, second) << "and it is the third run";
   EXPECT_EQ(html.find("yes, at both time steps", third + 1), std::string::npos) << "a run asking three steps is not judged at two";
   // The caption names the quarter step for the runs analysed there: the first and second, not the third.
-  const std::string caption = "(--quarter-step: the run certified at three steps)";
+  const std::string caption = "(with --quarter-step, as this run's certificate asks)";
   EXPECT_LT(html.find(caption), first);
   const std::size_t last_caption = html.rfind(caption);
   EXPECT_TRUE(last_caption > first && last_caption < second) << "the third run's gait names no quarter step";
