@@ -312,6 +312,31 @@ TEST(ChampionCertification, ThePaperWalkerOfSofterContactsIsCertifiedAtThreeStep
   EXPECT_FALSE(CertifyChampion(body, hard));
 }
 
+// The free setting on the same contacts, searched by MAP-Elites over duty factor against Froude number
+// (configs/experiments/search_map-elites-staged-soft_free.yaml; session 26): its seed-3 walker,
+// configs/genomes/walker_free_soft.json, is certified at 1, 0.5 and 0.25 ms and, unlike the shuffles
+// of Table I's world (steps of 1 to 4 cm), walks with steps of 18 cm at Froude 0.12. Would fail were
+// the orbit lost, the step length or the Froude number measured otherwise, or the slope gene not
+// read from the genome (its world's default incline is 25 degrees, the body's 4).
+TEST(ChampionCertification, TheFreeWalkerOfSofterContactsTakesLongStepsOnACertifiedCycle) {
+  const Config free = LoadConfig(testing_support::SourcePath("configs/experiments/search_map-elites-staged-soft_free.yaml"));
+  ASSERT_DOUBLE_EQ(free.world.contact_stiffness, 5.0e4);
+  ASSERT_TRUE(free.evolution.certify_quarter_step);
+  const Genome body = LoadGenome(testing_support::SourcePath("configs/genomes/walker_free_soft.json"), free);
+  const Evaluation e = Evaluate(body, free);
+  EXPECT_EQ(e.gait.gait, GaitClass::kWalk);
+  EXPECT_EQ(e.death, DeathReason::kTimeout);
+  EXPECT_GT(e.gait.step_length, 0.15);
+  EXPECT_GT(e.froude, 0.1);
+  EXPECT_GT(e.distance, 15.0);
+  std::vector<std::string> log;
+  EXPECT_TRUE(CertifyChampion(body, free, &log));
+  ASSERT_EQ(log.size(), 3u);
+  EXPECT_EQ(log[0], "walk, 44 class steps, period 1, max |multiplier| 0.9817, certified");
+  EXPECT_EQ(log[1], "at half the step: walk, 44 class steps, period 1, max |multiplier| 0.971, certified");
+  EXPECT_EQ(log[2], "one halving down (0.0005 s): at half the step: walk, 43 class steps, period 1, max |multiplier| 0.9764, certified");
+}
+
 TEST(ChampionCertification, RefusesAFallerAndAWalkerCutShortOfTwentySteps) {
   Config c = ReferenceConfig();
   Genome faller = ReferenceGenome(c);
