@@ -315,7 +315,7 @@ TEST(ChampionCertification, ThePaperWalkerOfSofterContactsIsCertifiedAtThreeStep
 // The free setting on the same contacts, searched by MAP-Elites over duty factor against Froude number
 // (configs/experiments/search_map-elites-staged-soft_free.yaml; session 26): its seed-3 walker,
 // configs/genomes/walker_free_soft.json, is certified at 1, 0.5 and 0.25 ms and, unlike the shuffles
-// of Table I's world (steps of 1 to 4 cm), walks with steps of 18 cm at Froude 0.12. Would fail were
+// of Table I's world (steps of 1 to 9 cm), walks with steps of 18 cm at Froude 0.12. Would fail were
 // the orbit lost, the step length or the Froude number measured otherwise, or the slope gene not
 // read from the genome (its world's default incline is 25 degrees, the body's 4).
 TEST(ChampionCertification, TheFreeWalkerOfSofterContactsTakesLongStepsOnACertifiedCycle) {
