@@ -173,8 +173,7 @@ ChampionGait AnalyzeChampion(const ChampionBody& body, int threads) {
     g.half_orbit_certified = OrbitCertifiedAtBothSteps(a, half);
     g.half_verdict = half.verdict;
     if (g.half_certified && body.config.evolution.certify_quarter_step) {
-      const Config half_config = AtHalfTheTimeStep(body.config);
-      const WalkerAnalysis quarter = AnalyzeAtHalfTheStep(body.genome, half_config, half, options);
+      const WalkerAnalysis quarter = AnalyzeAtAQuarterOfTheStep(body.genome, body.config, half, options);
       g.quarter_step_analysed = true;
       g.quarter_certified = CertifiedAtBothSteps(half, quarter);
       g.quarter_orbit_certified = OrbitCertifiedAtBothSteps(half, quarter);

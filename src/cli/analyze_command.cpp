@@ -250,10 +250,9 @@ int Analyze(const AnalyzeOptions& o, EvaluationBackend& backend) {
   if (o.quarter_step) {
     // One halving further, continuing the orbit found at half the step (evolution.certify_quarter_step):
     // most walkers certified at 1 and 0.5 ms in Table I's world are gone at 0.25 ms (docs/search.md).
-    const Config half_config = AtHalfTheTimeStep(body.config);
-    quarter = AnalyzeAtHalfTheStep(body.genome, half_config, *half, options);
+    quarter = AnalyzeAtAQuarterOfTheStep(body.genome, body.config, *half, options);
     j["quarter_step"] = ToJson(*quarter);
-    j["quarter_step"]["time_step"] = AtHalfTheTimeStep(half_config).world.time_step;
+    j["quarter_step"]["time_step"] = AtHalfTheTimeStep(AtHalfTheTimeStep(body.config)).world.time_step;
   }
   if (half) j["orbit"] = OrbitAcrossSteps(a, *half, quarter ? &*quarter : nullptr);
   if (o.json) {

@@ -12,6 +12,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -443,6 +444,11 @@ WalkerAnalysis AnalyzeAtHalfTheStep(const Genome& genome, const Config& config, 
     if (polished.fixed_point.converged && polished.relative_step == options.relative_step) return polished;
   }
   return continued;
+}
+
+WalkerAnalysis AnalyzeAtAQuarterOfTheStep(const Genome& genome, const Config& config, const WalkerAnalysis& half,
+                                          WalkerAnalysisOptions options) {
+  return AnalyzeAtHalfTheStep(genome, AtHalfTheTimeStep(config), half, std::move(options));
 }
 
 bool CertifiedAtBothSteps(const WalkerAnalysis& at_step, const WalkerAnalysis& half) {

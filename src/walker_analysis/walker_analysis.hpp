@@ -134,6 +134,12 @@ Config AtHalfTheTimeStep(Config config);
 WalkerAnalysis AnalyzeAtHalfTheStep(const Genome& genome, const Config& config, const WalkerAnalysis& at_step,
                                     WalkerAnalysisOptions options);
 
+/// One halving further: the orbit `half` (AnalyzeAtHalfTheStep's, at half config's step) continued
+/// to a quarter of config's world.time_step: what `pdw analyze --quarter-step` and the report's
+/// champion row ask of a body (evolution.certify_quarter_step asks it of the search's one life).
+WalkerAnalysis AnalyzeAtAQuarterOfTheStep(const Genome& genome, const Config& config, const WalkerAnalysis& half,
+                                          WalkerAnalysisOptions options);
+
 /// The orbit is the body's, not the step grid's: certified in `at_step` and, at the same period, in
 /// `half` (AnalyzeAtHalfTheStep), and the body's own life at half the step keeps to that orbit's
 /// cycle (LifeKeepsToTheOrbit). A period-2 orbit at half the step does not stand in for a period-1
