@@ -459,6 +459,13 @@ void Validate(const Config& config) {
                          ", but fitness.staged_froude_min is 0 (no Froude share to shape); "
                          "set staged_froude_min in (0, 10] or staged_froude_power to 1");
   }
+  if (config.fitness.staged_froude_max > 0.0 && config.fitness.function != FitnessFunction::kStaged) {
+    ThrowConfigError(config, "fitness.staged_froude_max",
+                     Num(config.fitness.staged_froude_max) + ", but fitness.function is " +
+                         std::string(ToString(config.fitness.function)) +
+                         " (the ceiling shapes the staged fitness only); set function to staged or "
+                         "staged_froude_max to 0");
+  }
   if (config.fitness.staged_half_step && config.fitness.function != FitnessFunction::kStaged) {
     ThrowConfigError(config, "fitness.staged_half_step",
                      "true, but fitness.function is " + std::string(ToString(config.fitness.function)) +
@@ -520,7 +527,7 @@ std::string ToYaml(const Config& c) {
   // it was before the section existed.
   // NOTE: so are keys newer than the runs of earlier sessions, at their defaults
   // (evolution.portfolio_cmaes_bodies, evolution.refine_top, fitness.target_gait,
-  // fitness.staged_froude_min, _power and staged_half_step, evolution.restart_stall_timer, certify_half_step and
+  // fitness.staged_froude_min, _power, _max and staged_half_step, evolution.restart_stall_timer, certify_half_step and
   // certify_quarter_step): a resume would otherwise refuse those runs as written in an older layout.
   EmitVisitor writer{y, c.evaluation == EvaluationDef{} ? "evaluation" : "", {}};
   const EvolutionDef defaults;
@@ -529,6 +536,7 @@ std::string ToYaml(const Config& c) {
   if (c.fitness.target_gait == FitnessDef{}.target_gait) writer.omit_keys.push_back("target_gait");
   if (c.fitness.staged_froude_min == FitnessDef{}.staged_froude_min) writer.omit_keys.push_back("staged_froude_min");
   if (c.fitness.staged_froude_power == FitnessDef{}.staged_froude_power) writer.omit_keys.push_back("staged_froude_power");
+  if (c.fitness.staged_froude_max == FitnessDef{}.staged_froude_max) writer.omit_keys.push_back("staged_froude_max");
   if (!c.fitness.staged_half_step) writer.omit_keys.push_back("staged_half_step");
   if (!c.evolution.certify_half_step) writer.omit_keys.push_back("certify_half_step");
   if (!c.evolution.certify_quarter_step) writer.omit_keys.push_back("certify_quarter_step");

@@ -178,6 +178,12 @@ struct FitnessDef {
   /// staged: how steeply the share falls below staged_froude_min, min(1, Fr / F)^k: at k = 2 a
   /// shuffle at a tenth of F earns a hundredth of its steps' reward rather than a tenth.
   double staged_froude_power = 1.0;    ///< staged: the exponent k of the Froude share (range [1, 8]; 1: proportional)
+  /// staged: the Froude number above which eq. 1 stops paying for speed: eq. 1 is multiplied by
+  /// min(1, sqrt(F / Fr)) (FroudeCeilingShare), so the distance it counts is at most what a body
+  /// at Froude F covers in the same life. Why: where the slope and the launch are free, searches
+  /// end on skips and hops down steep slopes whose distance wins eq. 1 before any walker has a
+  /// cycle (docs/benchmarks.md, "Softer contacts in the paper setting"). 0: off.
+  double staged_froude_max = 0.0;      ///< staged: Froude number above which eq. 1 stops paying for speed (range [0, 10]; 0: off)
   /// staged: a body whose staged reward is above 0 lives again at half world.time_step and keeps
   /// the smaller of the two lives' rewards (StagedBonus, sim/evaluation.hpp), so that a cycle of the
   /// step grid, gone at half the step, earns eq. 1 alone. Why: most walkers certified at 1 ms in

@@ -91,6 +91,7 @@ void VisitConfigFields(Config& c, Visitor& v) {
   v.Choice("target_gait", c.fitness.target_gait);
   v.Number("staged_froude_min", c.fitness.staged_froude_min, {0.0, 10.0}, "");
   v.Number("staged_froude_power", c.fitness.staged_froude_power, {1.0, 8.0}, "");
+  v.Number("staged_froude_max", c.fitness.staged_froude_max, {0.0, 10.0}, "");
   v.Bool("staged_half_step", c.fitness.staged_half_step);
   v.EndSection();
 

@@ -61,6 +61,11 @@ double FroudeShare(double froude, double froude_min, double power) {
   return power == 1.0 ? share : std::pow(share, power);
 }
 
+double FroudeCeilingShare(double froude, double froude_max) {
+  if (!(froude_max > 0.0) || !(froude > froude_max)) return 1.0;
+  return std::sqrt(froude_max / froude);
+}
+
 double StagedBonus(const Evaluation& e, const FitnessDef& def) {
   if (IsNumericalFailure(e.death)) return 0.0;
   return TargetClassSteps(e.gait, def.target_gait) * StagedReward(e.limit_cycle, def.certified_scale) *
@@ -80,7 +85,8 @@ double Eq1(const Evaluation& e, const FitnessDef& def) {
 
 double StagedFitness(const Evaluation& e, const FitnessDef& def, double bonus) {
   if (IsNumericalFailure(e.death)) return 0.0;
-  const double f = Eq1(e, def) * (1.0 + bonus);
+  // The share is 1 when off, and x * 1 is x: every staged fitness without the key is as before.
+  const double f = Eq1(e, def) * (1.0 + bonus) * FroudeCeilingShare(e.froude, def.staged_froude_max);
   return std::isfinite(f) ? f : 0.0;
 }
 

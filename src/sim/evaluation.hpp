@@ -109,13 +109,20 @@ double StagedReward(const LimitCycle& c, double scale);
 /// two lives' (sim/evaluate.cpp). Range [0, class_steps].
 double StagedBonus(const Evaluation& e, const FitnessDef& def);
 
-/// The "staged" fitness of `e` with `bonus` in place of its own StagedBonus: eq. 1 times (1 + bonus).
+/// The "staged" fitness of `e` with `bonus` in place of its own StagedBonus: eq. 1 times
+/// FroudeCeilingShare times (1 + bonus).
 /// Fitness(e, def) for a staged def is StagedFitness(e, def, StagedBonus(e, def)).
 double StagedFitness(const Evaluation& e, const FitnessDef& def, double bonus);
 
 /// The share of the staged reward a body's speed earns: min(1, froude / froude_min)^power, and 1
 /// when froude_min is 0 (FitnessDef::staged_froude_min off). Range [0, 1].
 double FroudeShare(double froude, double froude_min, double power = 1.0);
+
+/// What the "staged" fitness multiplies eq. 1 by for speed: min(1, sqrt(froude_max / froude)), and 1
+/// when froude_max is 0 (FitnessDef::staged_froude_max off). As Fr = (d / t)^2 / (g L), a body
+/// faster than the ceiling scores the eq. 1 of a body that covered sqrt(froude_max g L) t, what a
+/// body at the ceiling covers in the same life. Range (0, 1].
+double FroudeCeilingShare(double froude, double froude_max);
 
 /// The "cycle" fitness's reward: ln(1 + scale/e) / p, with e the return error of the gait's period p
 /// (1, 2 or 4): large for a gait that returns to the same state step after step, smaller for a limp

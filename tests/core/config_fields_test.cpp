@@ -210,6 +210,8 @@ Config AtEdge(const Config& base, int target, bool high, std::string& key) {
   if (key == "fitness.staged_froude_power") c.fitness.staged_froude_min = 0.01;
   // The half-step life judges the staged reward only, and is refused beside another fitness.
   if (key == "fitness.staged_half_step" && c.fitness.staged_half_step) c.fitness.function = FitnessFunction::kStaged;
+  // The Froude ceiling shapes the staged fitness only, and is refused beside another too.
+  if (key == "fitness.staged_froude_max" && c.fitness.staged_froude_max > 0.0) c.fitness.function = FitnessFunction::kStaged;
   return c;
 }
 

@@ -116,6 +116,41 @@ TEST(StagedFitness, AFroudePowerSteepensTheShareBelowTheFloorOnly) {
   EXPECT_GT(Fitness(slow, steep), EquationOne(slow));
 }
 
+// fitness.staged_froude_max: above the ceiling eq. 1 counts the distance a body at the ceiling covers
+// in the same life, sqrt(F g L) t. Catches a share of F / Fr (which would make speed cost, not
+// stop paying), one applied below the ceiling, or one left out of the staged fitness.
+TEST(StagedFitness, AFroudeCeilingPaysEquationOneForNoMoreThanTheCeilingsSpeed) {
+  EXPECT_EQ(FroudeCeilingShare(0.5, 0.0), 1.0);    // off
+  EXPECT_EQ(FroudeCeilingShare(0.004, 0.01), 1.0); // below the ceiling
+  EXPECT_EQ(FroudeCeilingShare(0.01, 0.01), 1.0);
+  EXPECT_DOUBLE_EQ(FroudeCeilingShare(0.04, 0.01), 0.5);
+  // A fast body (its Froude number from its own distance and life, as sim/metrics.cpp computes
+  // it) scores what the same body would at the ceiling's distance in the same life.
+  const double g = 9.81, leg = 0.4, ceiling = 0.001;
+  Evaluation fast = Constructed();
+  fast.froude = std::pow(fast.distance / fast.lifetime, 2) / (g * leg);
+  ASSERT_GT(fast.froude, 4 * ceiling) << "the constructed walk must be fast for this test";
+  FitnessDef capped = Staged();
+  capped.staged_froude_max = ceiling;
+  Evaluation at_ceiling = fast;
+  at_ceiling.distance = std::sqrt(ceiling * g * leg) * fast.lifetime;
+  EXPECT_NEAR(Fitness(fast, capped), Fitness(at_ceiling, Staged()), 1e-12 * Fitness(at_ceiling, Staged()));
+  EXPECT_LT(Fitness(fast, capped), Fitness(fast, Staged()));
+  // A body below the ceiling scores bit for bit what it scores without it.
+  Evaluation slow = fast;
+  slow.froude = ceiling / 2;
+  EXPECT_EQ(Fitness(slow, capped), Fitness(slow, Staged()));
+  // The staged fitness only: beside eq. 1 alone the key is refused, and it is left out of
+  // config.yaml at its default.
+  Config c = Config::Defaults();
+  EXPECT_EQ(ToYaml(c).find("staged_froude_max"), std::string::npos);
+  c.fitness.staged_froude_max = ceiling;
+  EXPECT_THROW(Validate(c), InputError);
+  c.fitness.function = FitnessFunction::kStaged;
+  EXPECT_NO_THROW(Validate(c));
+  EXPECT_EQ(ParseConfig(ToYaml(c), "resolved.yaml"), c);
+}
+
 TEST(TargetGait, CreditsTheClassStepsOnlyOfTheGaitItNames) {
   GaitSummary walk;
   walk.gait = GaitClass::kWalk;
