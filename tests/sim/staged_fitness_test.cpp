@@ -121,7 +121,7 @@ TEST(StagedFitness, AFroudePowerSteepensTheShareBelowTheFloorOnly) {
 // stop paying), one applied below the ceiling, or one left out of the staged fitness.
 TEST(StagedFitness, AFroudeCeilingPaysEquationOneForNoMoreThanTheCeilingsSpeed) {
   EXPECT_EQ(FroudeCeilingShare(0.5, 0.0), 1.0);    // off
-  EXPECT_EQ(FroudeCeilingShare(0.004, 0.01), 1.0); // below the ceiling
+  EXPECT_EQ(FroudeCeilingShare(0.004, 0.01), 1.0);  // below the ceiling
   EXPECT_EQ(FroudeCeilingShare(0.01, 0.01), 1.0);
   EXPECT_DOUBLE_EQ(FroudeCeilingShare(0.04, 0.01), 0.5);
   // A fast body (its Froude number from its own distance and life, as sim/metrics.cpp computes
