@@ -2,9 +2,9 @@
 # contacts of 5e4 N/m, the incline of 4 to 30 degrees and the launch state evolved, the champion
 # certified at 1, 0.5 and 0.25 ms) with the launch speed kept below 0.5 m/s (against 1.5). Why: in
 # that search the seeds that certify no walker end on bodies launched at 1.35 to 1.5 m/s that turn
-# over within 4 s, and its certified walkers were launched at 0.11 to 0.29 m/s (docs/benchmarks.md,
-# "Softer contacts in the paper setting"). Session 27. The seed and the budget come from the
-# command line.
+# over or fall within 4.2 s, and its certified walkers were launched at 0.11 to 0.29 m/s
+# (docs/benchmarks.md, "Softer contacts in the paper setting"). Session 27. The seed and the budget
+# come from the command line.
 world:
   slope_deg: 25
   contact_stiffness: 5.0e4
