@@ -459,19 +459,18 @@ void Validate(const Config& config) {
                          ", but fitness.staged_froude_min is 0 (no Froude share to shape); "
                          "set staged_froude_min in (0, 10] or staged_froude_power to 1");
   }
-  if (config.fitness.staged_froude_max > 0.0 && config.fitness.function != FitnessFunction::kStaged) {
-    ThrowConfigError(config, "fitness.staged_froude_max",
-                     Num(config.fitness.staged_froude_max) + ", but fitness.function is " +
-                         std::string(ToString(config.fitness.function)) +
-                         " (the ceiling shapes the staged fitness only); set function to staged or "
-                         "staged_froude_max to 0");
-  }
-  if (config.fitness.staged_half_step && config.fitness.function != FitnessFunction::kStaged) {
-    ThrowConfigError(config, "fitness.staged_half_step",
-                     "true, but fitness.function is " + std::string(ToString(config.fitness.function)) +
-                         " (the key halves the step for the staged reward only); set function to staged or "
-                         "staged_half_step to false");
-  }
+  // Keys that shape the staged fitness only: beside another fitness they would be silently inert.
+  const auto refuse_unless_staged = [&config](bool set, const char* key, const std::string& value, const char* why,
+                                              const char* off) {
+    if (!set || config.fitness.function == FitnessFunction::kStaged) return;
+    ThrowConfigError(config, std::string("fitness.") + key,
+                     value + ", but fitness.function is " + std::string(ToString(config.fitness.function)) + " (" +
+                         why + "); set function to staged or " + key + " to " + off);
+  };
+  refuse_unless_staged(config.fitness.staged_froude_max > 0.0, "staged_froude_max", Num(config.fitness.staged_froude_max),
+                       "the ceiling shapes the staged fitness only", "0");
+  refuse_unless_staged(config.fitness.staged_half_step, "staged_half_step", "true",
+                       "the key halves the step for the staged reward only", "false");
   // NOTE: a noisy life at half the step would need the same noise on another step grid (pushes
   // land at the first step past their time); refused rather than given a meaning no one asked for.
   if (config.fitness.staged_half_step && config.evaluation.noise.samples > 0) {
