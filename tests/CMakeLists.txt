@@ -30,6 +30,7 @@ add_executable(core_tests
   sim/certified_fitness_test.cpp
   sim/staged_fitness_test.cpp
   sim/evaluation_noise_test.cpp
+  sim/wide_feet_test.cpp
   cli/simulate_command_test.cpp
   cli/analyze_command_test.cpp
   cli/simulate_signal_test.cpp

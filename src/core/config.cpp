@@ -471,6 +471,11 @@ void Validate(const Config& config) {
                        "the ceiling shapes the staged fitness only", "0");
   refuse_unless_staged(config.fitness.staged_half_step, "staged_half_step", "true",
                        "the key halves the step for the staged reward only", "false");
+  if (config.body.foot_width > 0.0 && !config.world.feet) {
+    ThrowConfigError(config, "body.foot_width",
+                     Num(config.body.foot_width) + ", but world.feet is false (no feet to widen); "
+                                                   "set feet to true or foot_width to 0");
+  }
   // NOTE: a noisy life at half the step would need the same noise on another step grid (pushes
   // land at the first step past their time); refused rather than given a meaning no one asked for.
   if (config.fitness.staged_half_step && config.evaluation.noise.samples > 0) {
@@ -527,7 +532,7 @@ std::string ToYaml(const Config& c) {
   // NOTE: so are keys newer than the runs of earlier sessions, at their defaults
   // (evolution.portfolio_cmaes_bodies, evolution.refine_top, fitness.target_gait,
   // fitness.staged_froude_min, _power, _max and staged_half_step, evolution.restart_stall_timer, certify_half_step and
-  // certify_quarter_step): a resume would otherwise refuse those runs as written in an older layout.
+  // certify_quarter_step, body.foot_width): a resume would otherwise refuse those runs as written in an older layout.
   EmitVisitor writer{y, c.evaluation == EvaluationDef{} ? "evaluation" : "", {}};
   const EvolutionDef defaults;
   if (c.evolution.portfolio_cmaes_bodies == defaults.portfolio_cmaes_bodies) writer.omit_keys.push_back("portfolio_cmaes_bodies");
@@ -540,6 +545,7 @@ std::string ToYaml(const Config& c) {
   if (!c.evolution.certify_half_step) writer.omit_keys.push_back("certify_half_step");
   if (!c.evolution.certify_quarter_step) writer.omit_keys.push_back("certify_quarter_step");
   if (c.evolution.restart_stall_timer == defaults.restart_stall_timer) writer.omit_keys.push_back("restart_stall_timer");
+  if (c.body.foot_width == BodyDef{}.foot_width) writer.omit_keys.push_back("foot_width");
   Config copy = c;  // the visitor takes fields by reference; writing never changes them
   VisitConfigFields(copy, writer);
   y << YAML::Key << "genes" << YAML::Value << YAML::BeginMap;

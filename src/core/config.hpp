@@ -157,6 +157,11 @@ struct BodyDef {
   double torso_spring_stiffness = 0.0; ///< torque per radian of the torso away from the legs' bisector (unit: N m rad^-1, range [0, 1000])
   double torso_spring_damping = 0.0;   ///< (unit: N m s rad^-1, range [0, 100])
   double torso_height = 0.0;           ///< the torso box's centre above the hip axis, along the torso (unit: m, range [-0.5, 0.5])
+  /// Wide feet: each foot a capsule of radius r_foot lying along the hip axis, this far between its
+  /// cap centres, so that it rocks fore and aft like the sphere but stands on a line sideways.
+  /// Why: a body on sphere feet has no sideways base in single support and flight, and every 3D
+  /// runner so far fell over sideways (docs/search.md, "Why no runner in 3D"). 0: sphere feet.
+  double foot_width = 0.0;             ///< wide feet: a foot's length along the hip axis between its cap centres (unit: m, range [0, 1]; 0: spheres)
   bool operator==(const BodyDef&) const = default;
 };
 

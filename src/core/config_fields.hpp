@@ -75,6 +75,7 @@ void VisitConfigFields(Config& c, Visitor& v) {
   v.Number("torso_spring_stiffness", c.body.torso_spring_stiffness, {0.0, 1000.0}, "N m rad^-1");
   v.Number("torso_spring_damping", c.body.torso_spring_damping, {0.0, 100.0}, "N m s rad^-1");
   v.Number("torso_height", c.body.torso_height, {-0.5, 0.5}, "m");
+  v.Number("foot_width", c.body.foot_width, {0.0, 1.0}, "m");
   v.EndSection();
 
   // NOTE: the floors keep eq. 1 and eq. 2 finite: with every floor >= 1e-9 and the distance and

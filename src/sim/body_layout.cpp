@@ -17,6 +17,10 @@ namespace {
 Matrix3d RotX(double a) { return Eigen::AngleAxisd(a, Vector3d::UnitX()).toRotationMatrix(); }
 Matrix3d RotY(double a) { return Eigen::AngleAxisd(a, Vector3d::UnitY()).toRotationMatrix(); }
 
+// A quarter turn about x that takes local z onto y (and y onto -z), exact where RotX(pi/2) would
+// leave rounding in its zeros.
+const Matrix3d kZOntoY = (Matrix3d() << 1, 0, 0, 0, 0, 1, 0, -1, 0).finished();
+
 Vector3d CentreOfMass(const std::vector<PieceLayout>& pieces) {
   Vector3d c = Vector3d::Zero();
   double m = 0;
@@ -37,6 +41,11 @@ void MassProperties(PartLayout& part) {
       case GeomInfo::Shape::kBox: dMassSetBoxTotal(&m, piece.mass, piece.size.x(), piece.size.y(), piece.size.z()); break;
       case GeomInfo::Shape::kCapsule: dMassSetCapsuleTotal(&m, piece.mass, 3, piece.size.x(), piece.size.y()); break;
       case GeomInfo::Shape::kSphere: dMassSetSphereTotal(&m, piece.mass, piece.size.x()); break;
+    }
+    if (!piece.rotation.isIdentity(0.0)) {
+      dMatrix3 r;
+      ToOde(piece.rotation, r);
+      dMassRotate(&m, r);
     }
     const Vector3d off = piece.centre - part.com_local;
     dMassTranslate(&m, off.x(), off.y(), off.z());
@@ -75,7 +84,8 @@ double BodyLayout::LowestPoint() const {
   double lowest = std::numeric_limits<double>::infinity();
   for (const PartLayout& p : parts) {
     for (const PieceLayout& piece : p.pieces) {
-      lowest = std::min(lowest, LowestPointOf(piece.shape, piece.size, p.origin + p.frame * piece.centre, p.frame));
+      lowest = std::min(lowest, LowestPointOf(piece.shape, piece.size, p.origin + p.frame * piece.centre,
+                                              p.frame * piece.rotation));
     }
   }
   return lowest;
@@ -113,8 +123,15 @@ BodyLayout LayOutBody(const WalkerSpec& s) {
     low.pieces.push_back({GeomInfo::Shape::kCapsule, GeomRole::kLowerLeg, side, Vector3d(s.lower.radius, s.lower.length, 0),
                           Vector3d(0, 0, -s.upper.length - 0.5 * s.lower.length), s.lower.mass});
     if (s.feet) {
-      low.pieces.push_back({GeomInfo::Shape::kSphere, GeomRole::kFoot, side, Vector3d(s.foot_radius, 0, 0),
-                            Vector3d(s.foot_forward, 0, -s.upper.length - s.lower.length - s.foot_drop), s.foot_mass});
+      const Vector3d centre(s.foot_forward, 0, -s.upper.length - s.lower.length - s.foot_drop);
+      if (s.foot_width > 0) {
+        // A wide foot: its capsule's axis (local z) turned onto the leg frame's y, the hip axis.
+        low.pieces.push_back({GeomInfo::Shape::kCapsule, GeomRole::kFoot, side, Vector3d(s.foot_radius, s.foot_width, 0),
+                              centre, s.foot_mass, kZOntoY});
+      } else {
+        low.pieces.push_back({GeomInfo::Shape::kSphere, GeomRole::kFoot, side, Vector3d(s.foot_radius, 0, 0), centre,
+                              s.foot_mass});
+      }
     }
   }
 

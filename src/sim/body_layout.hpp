@@ -22,6 +22,9 @@ struct PieceLayout {
   Eigen::Vector3d size;    ///< as GeomInfo::size (unit: m)
   Eigen::Vector3d centre;  ///< in the part's reference frame (unit: m)
   double mass;             ///< (unit: kg)
+  /// Orientation in the part's reference frame (a capsule's axis is its local z): the identity for
+  /// every piece but a wide foot (body.foot_width), whose axis is the hip axis.
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
 };
 
 /// One rigid body. Its reference frame has its origin at the part's reference point (the hip centre

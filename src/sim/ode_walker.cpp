@@ -56,9 +56,14 @@ OdeWalker::OdeWalker(const BodyLayout& layout, const WalkerSpec& s) : spec_(s) {
       dGeomSetBody(g, b);
       const Vector3d off = piece.centre - p.com_local;
       dGeomSetOffsetPosition(g, off.x(), off.y(), off.z());
+      if (!piece.rotation.isIdentity(0.0)) {
+        dMatrix3 pr;
+        ToOde(piece.rotation, pr);
+        dGeomSetOffsetRotation(g, pr);
+      }
       ode_geoms_.emplace_back(g);
       geoms_.push_back({piece.shape, piece.role, piece.side, static_cast<Part>(i), piece.size, off,
-                        Quaterniond::Identity()});
+                        piece.rotation.isIdentity(0.0) ? Quaterniond::Identity() : Quaterniond(piece.rotation)});
     }
     dBodySetLinearVel(b, p.velocity.x(), p.velocity.y(), p.velocity.z());
     dBodySetAngularVel(b, p.angular_velocity.x(), p.angular_velocity.y(), p.angular_velocity.z());

@@ -58,6 +58,7 @@ WalkerSpec MakeWalkerSpec(const Genome& g, const Config& c) {
   s.torso_stiffness = c.body.torso_spring_stiffness;
   s.torso_damping = c.body.torso_spring_damping;
   s.torso_height = c.body.torso_height;
+  s.foot_width = c.body.foot_width;
 
   s.planar = c.body.planar;
   s.point_masses = c.body.point_masses;

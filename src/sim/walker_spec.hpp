@@ -41,6 +41,7 @@ struct WalkerSpec {
   double foot_mass = 0;          ///< (unit: kg)
   double foot_drop = 0;          ///< foot centre below the lower leg's bottom cap centre, along the leg (unit: m)
   double foot_forward = 0;       ///< foot centre ahead of the leg's centre line (unit: m)
+  double foot_width = 0;         ///< > 0: the foot is a capsule along the hip axis, this long between cap centres (unit: m)
 
   // Springs and dampers
   double leg_stiffness = 0;      ///< (unit: N m^-1)

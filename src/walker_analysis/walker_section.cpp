@@ -89,7 +89,7 @@ WalkerSection::WalkerSection(const WalkerSpec& spec, Foot foot, const OdeBodiesS
                      fp.transpose() * frame(child), fp.transpose() * (com(child) - com(parent))};
     const PartLayout& lower = layout.parts[child];
     for (const PieceLayout& piece : lower.pieces) {
-      foot_pieces_[leg].push_back({piece.shape, piece.size, piece.centre - lower.com_local});
+      foot_pieces_[leg].push_back({piece.shape, piece.size, piece.centre - lower.com_local, piece.rotation});
     }
   }
   const Rigid leg = FromOde(reference.bodies[kUpperLeft]);
@@ -161,7 +161,7 @@ double WalkerSection::FootHeight(const OdeBodiesState& bodies, Foot foot) const 
   const Rigid lower = FromOde(bodies.bodies[f == 0 ? kLowerLeft : kLowerRight]);
   double lowest = std::numeric_limits<double>::infinity();
   for (const Piece& p : foot_pieces_[f]) {
-    lowest = std::min(lowest, LowestPointOf(p.shape, p.size, lower.c + lower.r * p.centre, lower.r));
+    lowest = std::min(lowest, LowestPointOf(p.shape, p.size, lower.c + lower.r * p.centre, lower.r * p.rotation));
   }
   return lowest;
 }
@@ -225,11 +225,12 @@ void WalkerSection::FootPoint(const OdeBodiesState& bodies, Foot foot, Vector3d*
   Vector3d lowest = Vector3d::Constant(std::numeric_limits<double>::infinity());
   for (const Piece& p : foot_pieces_[f]) {
     const Vector3d centre = lower.c + lower.r * p.centre;
+    const Matrix3d r = lower.r * p.rotation;
     Vector3d q = centre;
     switch (p.shape) {
       case GeomInfo::Shape::kSphere: q.z() -= p.size.x(); break;
       case GeomInfo::Shape::kCapsule: {
-        const Vector3d half = lower.r.col(2) * (0.5 * p.size.y());
+        const Vector3d half = r.col(2) * (0.5 * p.size.y());
         q = (half.z() < 0 ? Vector3d(centre + half) : Vector3d(centre - half)) - Vector3d(0, 0, p.size.x());
         break;
       }
@@ -237,7 +238,7 @@ void WalkerSection::FootPoint(const OdeBodiesState& bodies, Foot foot, Vector3d*
         for (int i = 0; i < 8; ++i) {
           const Vector3d corner(((i & 1) ? 0.5 : -0.5) * p.size.x(), ((i & 2) ? 0.5 : -0.5) * p.size.y(),
                                 ((i & 4) ? 0.5 : -0.5) * p.size.z());
-          const Vector3d c = centre + lower.r * corner;
+          const Vector3d c = centre + r * corner;
           if (i == 0 || c.z() < q.z()) q = c;
         }
         break;

@@ -145,6 +145,7 @@ class WalkerSection {
     GeomInfo::Shape shape;
     Eigen::Vector3d size;
     Eigen::Vector3d centre;       // in the body frame, from the centre of mass
+    Eigen::Matrix3d rotation;     // in the body frame (a wide foot's capsule lies along the hip axis)
   };
 
   /// All 17 coordinates of `bodies`.
