@@ -194,6 +194,24 @@ TEST(ChampionCertification, ThePlanarRunnerIsCertifiedAtBothStepsAsARunnerOnly) 
   EXPECT_FALSE(CertifyChampion(body, runner));
 }
 
+// The first certified runner in 3D (configs/genomes/runner_3d.json, session 28; docs/search.md,
+// "Why no runner in 3D"): roll and yaw free, on wide feet (body.foot_width 0.3 m), it is certified
+// as a runner at both time steps; the same genes on sphere feet fall over (`arm_touched` at 1.4 s). Would
+// fail were the wide feet laid out, weighed or touched other than as a capsule along the hip axis
+// (the stride map's foot heights read the rotated piece too), or the orbit at half the step not
+// continued from the search's.
+TEST(ChampionCertification, TheWideFootRunnerIsCertifiedAtBothStepsIn3D) {
+  Config runner = LoadConfig(testing_support::SourcePath("configs/experiments/runner_ga_wide_feet_overlapping.yaml"));
+  ASSERT_FALSE(runner.body.planar);
+  const Genome body = LoadGenome(testing_support::SourcePath("configs/genomes/runner_3d.json"), runner);
+  ExpectCertifiedAtBothSteps(body, runner, "run, 23 class steps, period 1, max |multiplier| 0.9071, certified",
+                             "run, 26 class steps, period 1, max |multiplier| 0.8936, certified");
+  runner.body.foot_width = 0.0;
+  const Evaluation on_spheres = Evaluate(body, runner);
+  EXPECT_EQ(on_spheres.gait.gait, GaitClass::kFall);
+  EXPECT_LT(on_spheres.lifetime, 2.0);
+}
+
 // The strict search's runner (configs/genomes/runner_planar_strict.json): with the feet's lift
 // clearance at 2 mm a stance foot that comes back is a second landing, and this body has none; it is
 // certified as a runner there, at both steps, and is a run at the default 5 mm too. Would fail were
