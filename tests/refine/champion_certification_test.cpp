@@ -256,6 +256,33 @@ TEST(ChampionCertification, TheRunnersBodyAlsoWalksCertifiedOnAnotherSlope) {
   EXPECT_FALSE(CertifyChampion(walker, for_runners));
 }
 
+// The same step in 3D (session 28, docs/experiments.md "One body that runs and walks in 3D"): the
+// 3D runner's body frozen, its launch and incline evolved for walking
+// (configs/experiments/versatility_runner_3d_walking.yaml) gave configs/genomes/runner_3d_walking.json,
+// certified as a walker at both steps on 7.1 degrees. Would fail were the two files different
+// bodies, or the walk not certified (or certified in a search for runners).
+TEST(ChampionCertification, TheRunnersBodyAlsoWalksCertifiedOnAnotherSlopeIn3D) {
+  const Config walking =
+      LoadConfig(testing_support::SourcePath("configs/experiments/versatility_runner_3d_walking.yaml"));
+  const Config running =
+      LoadConfig(testing_support::SourcePath("configs/experiments/runner_ga_wide_feet_overlapping.yaml"));
+  ASSERT_FALSE(walking.body.planar);
+  const Genome walker = LoadGenome(testing_support::SourcePath("configs/genomes/runner_3d_walking.json"), walking);
+  const Genome runner = LoadGenome(testing_support::SourcePath("configs/genomes/runner_3d.json"), running);
+  for (std::size_t g = 0; g < kGeneCount; ++g) {
+    if (BaseGenomeFixes(static_cast<Gene>(g))) {
+      EXPECT_EQ(walker.values[g], runner.values[g]) << kGenes[g].name;
+    }
+  }
+  EXPECT_LT(walker.values[Index(Gene::slope)], runner.values[Index(Gene::slope)]);
+  ASSERT_EQ(walking.fitness.target_gait, TargetGait::kWalk);
+  ExpectCertifiedAtBothSteps(walker, walking, "walk, 27 class steps, period 1, max |multiplier| 0.984, certified",
+                             "walk, 27 class steps, period 1, max |multiplier| 0.9764, certified");
+  Config for_runners = walking;
+  for_runners.fitness.target_gait = TargetGait::kRun;
+  EXPECT_FALSE(CertifyChampion(walker, for_runners));
+}
+
 // The walker of the paper's own setting (configs/genomes/paper_walker.json, session 20; docs/benchmarks.md,
 // "The GA on the staged fitness in Table I's world"): Table I's genes and ranges, a resting start
 // on 25 degrees, found by the paper's GA on the staged fitness. Its config evolves neither the
