@@ -231,17 +231,17 @@ TEST(ChampionCertification, TheStrictSearchsRunnerIsCertifiedWithATwoMillimetreL
   EXPECT_EQ(Evaluate(bouncer, strict).gait.gait, GaitClass::kSkip);
 }
 
-// Section IV's last step with that runner (docs/experiments.md): its body frozen, the launch and
-// incline evolved for walking (configs/experiments/versatility_runner_planar_walking.yaml) gave
-// configs/genomes/runner_planar_walking.json, the same 17 body genes bit for bit, which is certified
-// as a walker at both steps on 6.4 degrees. Would fail were the two files different bodies, or the
-// walk not certified (or certified in a search for runners).
-TEST(ChampionCertification, TheRunnersBodyAlsoWalksCertifiedOnAnotherSlope) {
-  const Config walking =
-      LoadConfig(testing_support::SourcePath("configs/experiments/versatility_runner_planar_walking.yaml"));
-  const Config running = LoadConfig(testing_support::SourcePath("configs/experiments/runner_ga_planar_free_swing.yaml"));
-  const Genome walker = LoadGenome(testing_support::SourcePath("configs/genomes/runner_planar_walking.json"), walking);
-  const Genome runner = LoadGenome(testing_support::SourcePath("configs/genomes/runner_planar.json"), running);
+// Section IV's last step checked: the walker (`walker_file`, found by `walking_config` from the
+// runner's body) and the runner (`runner_file` in `running_config`) are one body, the walk on a
+// gentler slope; the walk is certified at both steps with the log lines `at_step` and `at_half`, and
+// not as a run.
+void ExpectOneBodyThatRunsAndWalks(const std::string& walking_config, const std::string& running_config,
+                                   const std::string& walker_file, const std::string& runner_file,
+                                   const std::string& at_step, const std::string& at_half) {
+  const Config walking = LoadConfig(testing_support::SourcePath(walking_config));
+  const Config running = LoadConfig(testing_support::SourcePath(running_config));
+  const Genome walker = LoadGenome(testing_support::SourcePath(walker_file), walking);
+  const Genome runner = LoadGenome(testing_support::SourcePath(runner_file), running);
   for (std::size_t g = 0; g < kGeneCount; ++g) {
     if (BaseGenomeFixes(static_cast<Gene>(g))) {
       EXPECT_EQ(walker.values[g], runner.values[g]) << kGenes[g].name;
@@ -249,11 +249,23 @@ TEST(ChampionCertification, TheRunnersBodyAlsoWalksCertifiedOnAnotherSlope) {
   }
   EXPECT_LT(walker.values[Index(Gene::slope)], runner.values[Index(Gene::slope)]);
   ASSERT_EQ(walking.fitness.target_gait, TargetGait::kWalk);
-  ExpectCertifiedAtBothSteps(walker, walking, "walk, 25 class steps, period 1, max |multiplier| 0.3879, certified",
-                             "walk, 25 class steps, period 1, max |multiplier| 0.3947, certified");
+  ExpectCertifiedAtBothSteps(walker, walking, at_step, at_half);
   Config for_runners = walking;
   for_runners.fitness.target_gait = TargetGait::kRun;
   EXPECT_FALSE(CertifyChampion(walker, for_runners));
+}
+
+// Section IV's last step with the planar runner (docs/experiments.md): its body frozen, the launch and
+// incline evolved for walking (configs/experiments/versatility_runner_planar_walking.yaml) gave
+// configs/genomes/runner_planar_walking.json, the same 17 body genes bit for bit, which is certified
+// as a walker at both steps on 6.4 degrees. Would fail were the two files different bodies, or the
+// walk not certified (or certified in a search for runners).
+TEST(ChampionCertification, TheRunnersBodyAlsoWalksCertifiedOnAnotherSlope) {
+  ExpectOneBodyThatRunsAndWalks("configs/experiments/versatility_runner_planar_walking.yaml",
+                                "configs/experiments/runner_ga_planar_free_swing.yaml",
+                                "configs/genomes/runner_planar_walking.json", "configs/genomes/runner_planar.json",
+                                "walk, 25 class steps, period 1, max |multiplier| 0.3879, certified",
+                                "walk, 25 class steps, period 1, max |multiplier| 0.3947, certified");
 }
 
 // The same step in 3D (session 28, docs/experiments.md "One body that runs and walks in 3D"): the
@@ -262,25 +274,12 @@ TEST(ChampionCertification, TheRunnersBodyAlsoWalksCertifiedOnAnotherSlope) {
 // certified as a walker at both steps on 7.1 degrees. Would fail were the two files different
 // bodies, or the walk not certified (or certified in a search for runners).
 TEST(ChampionCertification, TheRunnersBodyAlsoWalksCertifiedOnAnotherSlopeIn3D) {
-  const Config walking =
-      LoadConfig(testing_support::SourcePath("configs/experiments/versatility_runner_3d_walking.yaml"));
-  const Config running =
-      LoadConfig(testing_support::SourcePath("configs/experiments/runner_ga_wide_feet_overlapping.yaml"));
-  ASSERT_FALSE(walking.body.planar);
-  const Genome walker = LoadGenome(testing_support::SourcePath("configs/genomes/runner_3d_walking.json"), walking);
-  const Genome runner = LoadGenome(testing_support::SourcePath("configs/genomes/runner_3d.json"), running);
-  for (std::size_t g = 0; g < kGeneCount; ++g) {
-    if (BaseGenomeFixes(static_cast<Gene>(g))) {
-      EXPECT_EQ(walker.values[g], runner.values[g]) << kGenes[g].name;
-    }
-  }
-  EXPECT_LT(walker.values[Index(Gene::slope)], runner.values[Index(Gene::slope)]);
-  ASSERT_EQ(walking.fitness.target_gait, TargetGait::kWalk);
-  ExpectCertifiedAtBothSteps(walker, walking, "walk, 27 class steps, period 1, max |multiplier| 0.984, certified",
-                             "walk, 27 class steps, period 1, max |multiplier| 0.9764, certified");
-  Config for_runners = walking;
-  for_runners.fitness.target_gait = TargetGait::kRun;
-  EXPECT_FALSE(CertifyChampion(walker, for_runners));
+  ASSERT_FALSE(LoadConfig(testing_support::SourcePath("configs/experiments/versatility_runner_3d_walking.yaml")).body.planar);
+  ExpectOneBodyThatRunsAndWalks("configs/experiments/versatility_runner_3d_walking.yaml",
+                                "configs/experiments/runner_ga_wide_feet_overlapping.yaml",
+                                "configs/genomes/runner_3d_walking.json", "configs/genomes/runner_3d.json",
+                                "walk, 27 class steps, period 1, max |multiplier| 0.984, certified",
+                                "walk, 27 class steps, period 1, max |multiplier| 0.9764, certified");
 }
 
 // The walker of the paper's own setting (configs/genomes/paper_walker.json, session 20; docs/benchmarks.md,
